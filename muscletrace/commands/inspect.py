@@ -1,0 +1,91 @@
+"""``muscletrace inspect MOTION [-f FRAMES] [--set KEY=VALUE ...] [--json]``: per-frame joints and
+muscle measurements, as JSON Lines or a readable table."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+from ..frame import Body, Frame, evaluate
+from .common import (add_frames_argument, add_motion_argument, add_set_argument,
+                     load_motion_args, selected_frames)
+
+
+def register(sub) -> None:
+    p = sub.add_parser("inspect", help="report joints and muscles per frame",
+                       description="Compute every requested frame's skeleton and muscles and "
+                                   "report joint positions and muscle lengths, radius scales "
+                                   "and volumes.")
+    add_motion_argument(p)
+    add_frames_argument(p)
+    add_set_argument(p)
+    p.add_argument("--json", action="store_true", help="JSON Lines, one object per frame")
+    p.set_defaults(func=run)
+
+
+def _round(x: float, digits: int = 6) -> float:
+    """``digits`` significant digits (volumes, scales)."""
+    return float(f"{x:.{digits}g}")
+
+
+def _metres(x: float) -> float:
+    """Positions and lengths to the micrometre (and no negative zero)."""
+    return round(float(x), 6) + 0.0
+
+
+def frame_record(frame: Frame, body: Body) -> dict:
+    """The pinned JSON object for one frame."""
+    muscles = {}
+    for name, st in frame.muscle_states.items():
+        mesh = st.mesh
+        watertight = bool(body.muscle_closed(name) and mesh.vertices.size
+                          and bool((abs(mesh.vertices) < 1e3).all()))
+        rec = {"shape": st.shape, "k": _round(st.k), "rest_length": _metres(st.rest_length),
+               "length": _metres(st.length), "belly_rest_length": _metres(st.belly_rest_length),
+               "belly_length": _metres(st.belly_length), "radius_scale": _round(st.radius_scale),
+               "rest_volume": _round(st.rest_volume), "volume": _round(st.volume),
+               "vertices": int(len(mesh.vertices)), "faces": int(len(mesh.faces)),
+               "watertight": watertight, "volume_correction": _round(st.volume_correction)}
+        if st.heads:
+            rec["heads"] = {h: {"length": _metres(d["length"]),
+                                "belly_length": _metres(d["belly_length"]),
+                                "radius_scale": _round(d["radius_scale"])}
+                            for h, d in st.heads.items()}
+        muscles[name] = rec
+    return {"frame": frame.frame, "time": _round(frame.time),
+            "joints": {j: {"position": [_metres(c) for c in p]}
+                       for j, p in frame.joints.items()},
+            "muscles": muscles}
+
+
+def run(args: argparse.Namespace) -> int:
+    motion = load_motion_args(args)
+    frames = selected_frames(args, motion)
+    body = Body.default()
+    out = sys.stdout
+    for f in frames:
+        record = frame_record(evaluate(motion, f, body=body), body)
+        if args.json:
+            out.write(json.dumps(record, separators=(",", ":")) + "\n")
+        else:
+            _table(record, out)
+    return 0
+
+
+def _table(rec: dict, out) -> None:
+    out.write(f"frame {rec['frame']}  (t = {rec['time']:.4f} s)\n")
+    out.write("  joints:\n")
+    for j, d in rec["joints"].items():
+        x, y, z = d["position"]
+        out.write(f"    {j:<14s} {x:+.3f} {y:+.3f} {z:+.3f}\n")
+    out.write(f"  {'muscle':<26s}{'shape':<11s}{'k':>5s}{'length':>9s}{'belly':>8s}"
+              f"{'scale':>7s}{'vol/rest':>9s}{'verts':>7s}  closed\n")
+    for name, m in rec["muscles"].items():
+        out.write(f"  {name:<26s}{m['shape']:<11s}{m['k']:>5.2f}{m['length']:>9.4f}"
+                  f"{m['belly_length']:>8.4f}{m['radius_scale']:>7.3f}"
+                  f"{m['volume'] / m['rest_volume']:>9.4f}{m['vertices']:>7d}  "
+                  f"{'yes' if m['watertight'] else 'NO'}\n")
+
+
+__all__ = ["frame_record"]
