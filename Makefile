@@ -6,7 +6,7 @@ PYTHON ?= python3
 VENV ?= .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
-DEMO ?= motions/example_wave.yaml
+DEMO ?= motions/elbow_bend.yaml
 
 .PHONY: setup llvm test test-all demo bench clean
 

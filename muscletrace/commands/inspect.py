@@ -8,8 +8,13 @@ import json
 import sys
 
 from ..frame import Body, Frame, evaluate
-from .common import (add_frames_argument, add_motion_argument, add_set_argument,
-                     load_motion_args, selected_frames)
+from .common import (
+    add_frames_argument,
+    add_motion_argument,
+    add_set_argument,
+    load_motion_args,
+    selected_frames,
+)
 
 
 def register(sub) -> None:
