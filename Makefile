@@ -13,7 +13,7 @@ DEMO ?= motions/elbow_bend.yaml
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e '.[test]'
+	$(BIN)/python -m pip install --quiet -e '.[test,denoise]'
 	touch $@
 
 # Mitsuba's fast CPU variant (llvm_ad_rgb) needs a shared libLLVM >= 16; install Debian's
