@@ -117,3 +117,20 @@ def parse_yaml(text: str, display: str) -> Document:
 def is_finite_number(value: Any) -> bool:
     """True for int/float (not bool) values that are finite."""
     return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+
+
+def describe_value(value: Any) -> str:
+    """Short description of a wrongly typed value for error messages ("the string 'x'")."""
+    if value is None:
+        return "null"
+    if isinstance(value, bool):
+        return f"the boolean {'true' if value else 'false'}"
+    if isinstance(value, str):
+        return f"the string {value!r}"
+    if isinstance(value, (int, float)):
+        return f"the number {value}"
+    if isinstance(value, list):
+        return "a list"
+    if isinstance(value, dict):
+        return "a mapping"
+    return f"a {type(value).__name__}"

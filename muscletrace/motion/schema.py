@@ -43,7 +43,7 @@ from numpy.typing import ArrayLike
 
 from ..body.skeleton import Channel, Skeleton, default_skeleton
 from ..errors import UserError
-from ..yamlsource import Document, KeyPath, format_path, load_yaml
+from ..yamlsource import Document, KeyPath, describe_value, format_path, load_yaml
 from .channels import INTERPOLATIONS, ChannelCurves, key_samples
 from .frames import parse_frames
 
@@ -194,7 +194,7 @@ def _load_document(doc: Document, path: Path, overrides: Sequence[str],
         raise UserError("empty motion file (it needs at least `muscletrace: 1` and `keys`)",
                         file=doc.file, line=doc.line(()) or 1)
     if not isinstance(doc.data, dict):
-        raise doc.error((), f"the top level must be a mapping, not {_describe(doc.data)}")
+        raise doc.error((), f"the top level must be a mapping, not {describe_value(doc.data)}")
     origins: dict[KeyPath, str] = {}
     for text in overrides:
         origins.update(apply_override(doc.data, text))
@@ -252,7 +252,7 @@ def apply_override(data: dict, text: str) -> dict[KeyPath, str]:
                 node[part] = {}
                 touched[path[:depth + 1]] = text
         else:
-            raise fail(f"cannot set {part!r} inside {here}: it is {_describe(node)}")
+            raise fail(f"cannot set {part!r} inside {here}: it is {describe_value(node)}")
         if last:
             node[part] = value
             touched[path] = text
@@ -288,7 +288,7 @@ class _Validator:
         if value is None:
             value = {}
         if not isinstance(value, dict):
-            raise self.error(path, f"must be a mapping, not {_describe(value)}")
+            raise self.error(path, f"must be a mapping, not {describe_value(value)}")
         for key in value:
             if key not in allowed:
                 raise self.error(path + (key,), f"unknown key (allowed: {', '.join(allowed)})")
@@ -299,7 +299,7 @@ class _Validator:
 
     def number(self, path: KeyPath, value: Any) -> float:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise self.error(path, f"must be a number, not {_describe(value)}")
+            raise self.error(path, f"must be a number, not {describe_value(value)}")
         if not math.isfinite(value):
             raise self.error(path, f"must be a finite number, not {_fmt(value)}")
         return float(value)
@@ -318,7 +318,7 @@ class _Validator:
 
     def choice(self, path: KeyPath, value: Any, options: Sequence[str], what: str) -> str:
         if not isinstance(value, str):
-            raise self.error(path, f"must be one of {', '.join(options)}, not {_describe(value)}")
+            raise self.error(path, f"must be one of {', '.join(options)}, not {describe_value(value)}")
         if value not in options:
             raise self.error(path, f"unknown {what} {value!r} (expected one of "
                                    f"{', '.join(options)})")
@@ -333,7 +333,7 @@ class _Validator:
         version = data["muscletrace"]
         if isinstance(version, bool) or not isinstance(version, int):
             raise self.error(("muscletrace",), f"the schema version must be the integer "
-                                               f"{SCHEMA_VERSION}, not {_describe(version)}")
+                                               f"{SCHEMA_VERSION}, not {describe_value(version)}")
         if version != SCHEMA_VERSION:
             raise self.error(("muscletrace",), f"unsupported schema version {version} (this "
                                                f"muscletrace reads version {SCHEMA_VERSION})")
@@ -362,7 +362,7 @@ class _Validator:
                                 file=self.doc.file)
             return stem
         if not isinstance(value, str):
-            raise self.error(("name",), f"must be a string, not {_describe(value)}")
+            raise self.error(("name",), f"must be a string, not {describe_value(value)}")
         if not _NAME.match(value):
             raise self.error(("name",), f"invalid name {value!r} (use lowercase letters, digits, "
                                         "'_' and '-')")
@@ -371,13 +371,13 @@ class _Validator:
     def scene(self, value: Any) -> Path:
         if not isinstance(value, str) or not value.strip():
             raise self.error(("scene",), f"must be a path to a scene file, not "
-                                         f"{_describe(value)}")
+                                         f"{describe_value(value)}")
         return (self.path.parent / value).resolve()
 
     def frames(self, value: Any) -> tuple[int, ...]:
         if isinstance(value, bool) or not isinstance(value, (int, str)):
             raise self.error(("frames",), f"must be a frame range such as 1-31 (a string or an "
-                                          f"integer), not {_describe(value)}")
+                                          f"integer), not {describe_value(value)}")
         try:
             return tuple(parse_frames(value))
         except ValueError as exc:
@@ -414,7 +414,7 @@ class _Validator:
         if value is None:
             return {}
         if not isinstance(value, dict):
-            raise self.error(path, f"must be a mapping of muscle names, not {_describe(value)}")
+            raise self.error(path, f"must be a mapping of muscle names, not {describe_value(value)}")
         if not value:
             return {}
         known = self.known_muscles()
@@ -436,7 +436,7 @@ class _Validator:
     def keys(self, value: Any) -> tuple[Key, ...]:
         path: KeyPath = ("keys",)
         if not isinstance(value, list):
-            raise self.error(path, f"must be a list of keys, not {_describe(value)}")
+            raise self.error(path, f"must be a list of keys, not {describe_value(value)}")
         if not value:
             raise self.error(path, "needs at least one key")
         out: list[Key] = []
@@ -446,7 +446,7 @@ class _Validator:
             frame = item["frame"]
             if isinstance(frame, bool) or not isinstance(frame, int):
                 raise self.error(here + ("frame",), f"must be an integer frame number, not "
-                                                    f"{_describe(frame)}")
+                                                    f"{describe_value(frame)}")
             if frame < 0:
                 raise self.error(here + ("frame",), f"must be >= 0, not {frame}")
             if out and frame <= out[-1].frame:
@@ -460,7 +460,7 @@ class _Validator:
         joint_dofs = self.skeleton.joint_dofs
         pose = {} if value is None else value
         if not isinstance(pose, dict):
-            raise self.error(path, f"must be a mapping of joints, not {_describe(pose)}")
+            raise self.error(path, f"must be a mapping of joints, not {describe_value(pose)}")
         out: dict[str, dict[str, Any]] = {}
         for joint, dofs in pose.items():
             if joint not in joint_dofs:
@@ -469,7 +469,7 @@ class _Validator:
             here = path + (joint,)
             if dofs is None or not isinstance(dofs, dict):
                 raise self.error(here, f"must be a mapping of DOF values such as "
-                                       f"{{{next(iter(known))}: 0}}, not {_describe(dofs)}")
+                                       f"{{{next(iter(known))}: 0}}, not {describe_value(dofs)}")
             values: dict[str, Any] = {}
             for dof, v in dofs.items():
                 if dof not in known:
@@ -485,7 +485,7 @@ class _Validator:
         if channel.component is None:
             return self.in_range(path, value, channel.min, channel.max, rng)
         if not isinstance(value, list) or len(value) != 3:
-            what = f"a list of {len(value)}" if isinstance(value, list) else _describe(value)
+            what = f"a list of {len(value)}" if isinstance(value, list) else describe_value(value)
             raise self.error(path, f"must be a list of 3 numbers [x, y, z], not {what}")
         # component channels of a vector DOF share one range
         x, y, z = (self.in_range(path + (i,), v, channel.min, channel.max, rng)
@@ -497,13 +497,13 @@ class _Validator:
         if value is None:
             return ()
         if not isinstance(value, list):
-            raise self.error(path, f"must be a list of props, not {_describe(value)}")
+            raise self.error(path, f"must be a list of props, not {describe_value(value)}")
         out: list[NunchakuProp] = []
         for i, item in enumerate(value):
             here = path + (i,)
             if not isinstance(item, dict):
                 raise self.error(here, f"a prop must be a mapping such as "
-                                       f"`nunchaku: {{hand: right}}`, not {_describe(item)}")
+                                       f"`nunchaku: {{hand: right}}`, not {describe_value(item)}")
             if len(item) != 1:
                 raise self.error(here, f"a prop must have exactly one key, its type "
                                        f"(one of: {', '.join(PROP_TYPES)}), not {len(item)}")
@@ -533,23 +533,6 @@ class _Validator:
 def _fmt(value: Any) -> str:
     """A number as the user wrote it: ``170``, ``2.5``, ``nan``, ``inf``."""
     return str(value)
-
-
-def _describe(value: Any) -> str:
-    """Short description of a wrongly typed value for error messages."""
-    if value is None:
-        return "null"
-    if isinstance(value, bool):
-        return f"the boolean {'true' if value else 'false'}"
-    if isinstance(value, str):
-        return f"the string {value!r}"
-    if isinstance(value, (int, float)):
-        return f"the number {value}"
-    if isinstance(value, list):
-        return "a list"
-    if isinstance(value, dict):
-        return "a mapping"
-    return f"a {type(value).__name__}"
 
 
 def _unknown(what: str, name: str, known: Iterable[str]) -> str:

@@ -35,7 +35,7 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import UserError
-from ..yamlsource import Document, KeyPath, is_finite_number, load_yaml
+from ..yamlsource import Document, KeyPath, describe_value, is_finite_number, load_yaml
 
 SCHEMA_VERSION = 1
 TISSUES = ("skin", "muscle", "tendon", "bone", "prop")
@@ -170,7 +170,7 @@ class _Checker:
         if value is None:
             return {}
         if not isinstance(value, dict):
-            raise self.error(path, f"must be a mapping, not {_describe(value)}")
+            raise self.error(path, f"must be a mapping, not {describe_value(value)}")
         for key in value:
             if key not in allowed:
                 close = difflib.get_close_matches(key, allowed, n=1)
@@ -181,7 +181,7 @@ class _Checker:
     def number(self, path: KeyPath, value: Any, lo: float = -math.inf, hi: float = math.inf,
                strict_lo: bool = False) -> float:
         if not is_finite_number(value):
-            raise self.error(path, f"must be a finite number, not {_describe(value)}")
+            raise self.error(path, f"must be a finite number, not {describe_value(value)}")
         if value < lo or value > hi or (strict_lo and value == lo):
             bound = (f"> {lo:g}" if math.isinf(hi) else f"in ({lo:g}, {hi:g}]") if strict_lo \
                 else (f">= {lo:g}" if math.isinf(hi) else f"in {lo:g}..{hi:g}")
@@ -191,26 +191,26 @@ class _Checker:
     def vector(self, path: KeyPath, value: Any, n: int, lo: float = -math.inf,
                hi: float = math.inf) -> tuple[float, ...]:
         if not isinstance(value, list) or len(value) != n:
-            raise self.error(path, f"must be a list of {n} numbers, not {_describe(value)}")
+            raise self.error(path, f"must be a list of {n} numbers, not {describe_value(value)}")
         return tuple(self.number(path + (i,), v, lo, hi) for i, v in enumerate(value))
 
     def choice(self, path: KeyPath, value: Any, options: tuple[str, ...]) -> str:
         if value not in options or not isinstance(value, str):
-            raise self.error(path, f"must be one of {', '.join(options)}, not {_describe(value)}")
+            raise self.error(path, f"must be one of {', '.join(options)}, not {describe_value(value)}")
         return value
 
     # -- sections -------------------------------------------------------------------------------
     def scene(self, path: Path) -> SceneConfig:
         data = self.doc.data
         if not isinstance(data, dict):
-            raise self.error((), f"a scene file must be a mapping, not {_describe(data)}")
+            raise self.error((), f"a scene file must be a mapping, not {describe_value(data)}")
         data = self.mapping((), data, ("muscletrace_scene", "name", "description", "camera",
                                        "environment", "lights", "floor", "materials", "looks",
                                        "integrator"))
         if data.get("muscletrace_scene") != SCHEMA_VERSION:
             raise self.error(("muscletrace_scene",),
                              f"must be {SCHEMA_VERSION} (the scene schema version), not "
-                             f"{_describe(data.get('muscletrace_scene'))}")
+                             f"{describe_value(data.get('muscletrace_scene'))}")
         materials = self.materials(data.get("materials"))
         integrator = self.mapping(("integrator",), data.get("integrator"), ("max_depth",))
         max_depth = integrator.get("max_depth", 8)
@@ -259,7 +259,7 @@ class _Checker:
         if value is None:
             return ()
         if not isinstance(value, list):
-            raise self.error(("lights",), f"must be a list of lights, not {_describe(value)}")
+            raise self.error(("lights",), f"must be a list of lights, not {describe_value(value)}")
         out, names = [], set()
         for i, item in enumerate(value):
             p: KeyPath = ("lights", i)
@@ -270,7 +270,7 @@ class _Checker:
                     raise self.error(p + (key,), "required key is missing")
             name = d.get("name", f"light{i + 1}")
             if not isinstance(name, str) or not name.isidentifier():
-                raise self.error(p + ("name",), f"must be an identifier, not {_describe(name)}")
+                raise self.error(p + ("name",), f"must be an identifier, not {describe_value(name)}")
             if name in names:
                 raise self.error(p + ("name",), f"duplicate light name {name!r}")
             names.add(name)
@@ -319,16 +319,3 @@ class _Checker:
             out[look] = {tissue: self.material_fields(("looks", look, tissue), spec)
                          for tissue, spec in t.items()}
         return out
-
-
-def _describe(value: Any) -> str:
-    if value is None:
-        return "null"
-    if isinstance(value, bool):
-        return f"the boolean {'true' if value else 'false'}"
-    if isinstance(value, str):
-        return f"the string {value!r}"
-    if isinstance(value, (int, float)):
-        return f"the number {value}"
-    return "a list" if isinstance(value, list) else ("a mapping" if isinstance(value, dict)
-                                                     else type(value).__name__)
