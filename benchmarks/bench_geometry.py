@@ -21,6 +21,7 @@ def main() -> None:
     args = parser.parse_args()
     t0 = time.perf_counter()
     body = Body.default()
+    system = body.muscle_system  # all muscles evaluated together, as Body.frame does
     build = time.perf_counter() - t0
     sk = body.skeleton
     rng = np.random.default_rng(0)
@@ -33,15 +34,14 @@ def main() -> None:
         pose = sk.forward(values[None])
         rot, trans = pose.rotations[0], pose.translations[0]
         t1 = time.perf_counter()
-        for model in body.muscles.values():
-            model.evaluate(rot, trans, 1.0)
+        states = system.evaluate(rot, trans, 1.0)
         t2 = time.perf_counter()
         body.frame(values, muscles=False)
         t3 = time.perf_counter()
         fk.append(t1 - t)
         muscles.append(t2 - t1)
         bones.append(t3 - t2)
-    n_v = sum(len(m.evaluate(rot, trans, 1.0).mesh.vertices) for m in body.muscles.values())
+    n_v = sum(len(st.mesh.vertices) for st in states.values())
     ms = 1e3
     print(f"body build (bones + {len(body.muscles)} muscles, once per process): {build:.2f} s")
     print(f"forward kinematics, one frame:       median {statistics.median(fk) * ms:7.3f} ms")

@@ -8,13 +8,13 @@ independent: any frame can be computed alone, in any order.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from functools import cache
+from functools import cache, cached_property
 
 import numpy as np
 
 from .body.skeleton import Pose, Skeleton, default_skeleton
 from .mesh import Mesh, is_closed_oriented
-from .muscles.deform import MuscleModel, MuscleState
+from .muscles.deform import MuscleModel, MuscleState, MuscleSystem
 
 
 class Body:
@@ -42,6 +42,11 @@ class Body:
             cache[name] = is_closed_oriented(self.muscles[name].faces)
         return cache[name]
 
+    @cached_property
+    def muscle_system(self) -> MuscleSystem:
+        """All muscles, evaluated together each frame."""
+        return MuscleSystem(list(self.muscles.values()))
+
     def pose(self, values: np.ndarray) -> Pose:
         """Forward kinematics for channel values (F, C)."""
         return self.skeleton.forward(values)
@@ -56,11 +61,7 @@ class Body:
         bones = {name: b.mesh.transformed(rot[self.bone_nodes[name]],
                                           trans[self.bone_nodes[name]])
                  for name, b in self.bones.items()}
-        states = {}
-        if muscles:
-            for name, model in self.muscles.items():
-                kk = k.get(name, 1.0) if isinstance(k, dict) else float(k)
-                states[name] = model.evaluate(rot, trans, kk)
+        states = self.muscle_system.evaluate(rot, trans, k) if muscles else {}
         return Frame(frame=frame, time=time, joints=joints, bones=bones, muscle_states=states,
                      node_rotations=rot, node_translations=trans)
 

@@ -66,6 +66,12 @@ def cross3(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], axis=-1)
 
 
+def dot3(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Dot product over the last axis of (..., 3) arrays, rounded as ``np.sum(a * b, -1)``;
+    several times faster than a reduction over a length-3 axis."""
+    return a[..., 0] * b[..., 0] + a[..., 1] * b[..., 1] + a[..., 2] * b[..., 2]
+
+
 def face_normals_unnormalised(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
     """Cross products of each face's edges (twice the area times the unit normal)."""
     v = vertices[faces]
@@ -91,6 +97,175 @@ def signed_volume(vertices: np.ndarray, faces: np.ndarray) -> float:
            + a[:, 1] * (b[:, 2] * c[:, 0] - b[:, 0] * c[:, 2])
            + a[:, 2] * (b[:, 0] * c[:, 1] - b[:, 1] * c[:, 0]))
     return float(det.sum() / 6.0)
+
+
+def pair_faces(faces: np.ndarray) -> np.ndarray:
+    """Faces paired across shared edges, as rows (u, w, p, q) standing for the two faces
+    (u, p, q) and (w, q, p), which share the edge p–q.
+
+    Greedy in face order, which pairs every face of a strip or fan of triangles. A face left
+    without a partner gets w = p: its partner (p, q, p) is degenerate and adds nothing.
+    """
+    rows = faces.tolist()
+    face_of_edge = {}
+    for f, (x, y, z) in enumerate(rows):
+        face_of_edge[x, y] = face_of_edge[y, z] = face_of_edge[z, x] = f
+    used = [False] * len(rows)
+    pairs = []
+    for f, (x, y, z) in enumerate(rows):
+        if used[f]:
+            continue
+        used[f] = True
+        for u, p, q in ((x, y, z), (y, z, x), (z, x, y)):
+            g = face_of_edge.get((q, p))
+            if g is not None and not used[g]:
+                used[g] = True
+                pairs.append((u, sum(rows[g]) - p - q, p, q))
+                break
+        else:
+            pairs.append((x, y, y, z))
+    return np.array(pairs, dtype=np.int64).reshape(-1, 4)
+
+
+class VolumeCubics:
+    """Signed volumes of several closed meshes whose vertices move along straight lines.
+
+    With vertices ``base + λ·offsets``, each mesh's divergence-theorem volume is a cubic in λ,
+    so one pass over the faces gives its volume at every λ. Two faces (u, p, q) and (w, q, p)
+    sharing the edge p–q contribute ``det(u, p, q) + det(w, q, p) = (u − w)·(p × q)`` (times 6),
+    so the faces are taken in pairs (:func:`pair_faces`).
+
+    Parameters
+    ----------
+    quads
+        (Q, 4) face pairs of all meshes from :func:`pair_faces`, indexing the concatenated
+        vertices; mesh i owns the rows ``starts[i]:starts[i + 1]`` (the last to the end).
+    starts
+        (K,) first row of each mesh.
+    n_vertices
+        Number of concatenated vertices.
+
+    Notes
+    -----
+    An instance keeps its scratch arrays between calls (fresh large arrays cost a page fault
+    per 4 KiB), so it must not be called from two threads at once.
+    """
+
+    def __init__(self, quads: np.ndarray, starts: np.ndarray, n_vertices: int):
+        self.corners = np.ascontiguousarray(np.asarray(quads, dtype=np.intp).T)  # (4, Q)
+        self.starts = np.asarray(starts, dtype=np.intp)
+        self.table = np.empty((6, n_vertices))  # base, then offsets, component-major
+        self.gathered = np.empty((6, 4, self.corners.shape[1]))
+        self.work = np.empty((17, self.corners.shape[1]))
+
+    def __call__(self, base: np.ndarray, offsets: np.ndarray,
+                 origin: np.ndarray | None = None) -> np.ndarray:
+        """Coefficients (K, 4) with V_i(λ) = c0 + c1·λ + c2·λ² + c3·λ³, for vertices
+        ``base + λ·offsets`` (N, 3).
+
+        The volume of a closed mesh does not depend on the origin, but the sum cancels the more
+        the farther the mesh lies from it: ``origin`` (3,), a point near the meshes, is taken as
+        the origin (for meshes 5 m away from the world origin this gains about 4 digits)."""
+        table, g, w = self.table, self.gathered, self.work
+        if origin is None:
+            table[:3] = base.T
+        else:
+            np.subtract(base.T, np.asarray(origin, dtype=float)[:, None], out=table[:3])
+        table[3:] = offsets.T
+        for c in range(6):  # 1-D take into a buffer: far faster than fancy indexing
+            np.take(table[c], self.corners, out=g[c], mode="clip")
+        f, d = g[:3], g[3:]  # (3, 4, Q): component, corner (u, w, p, q), pair
+        xf, xd, k0, k1, km, acc, tmp = w[0:3], w[3:6], w[6:9], w[9:12], w[12:15], w[15], w[16]
+        np.subtract(f[:, 0], f[:, 1], out=xf)  # u − w = xf + λ·xd
+        np.subtract(d[:, 0], d[:, 1], out=xd)
+        fp, fq, dp, dq = f[:, 2], f[:, 3], d[:, 2], d[:, 3]
+        for i, j, k in ((0, 1, 2), (1, 2, 0), (2, 0, 1)):  # p × q = k0 + λ·km + λ²·k1
+            np.multiply(fp[j], fq[k], out=k0[i])
+            np.multiply(fp[k], fq[j], out=tmp)
+            k0[i] -= tmp
+            np.multiply(dp[j], dq[k], out=k1[i])
+            np.multiply(dp[k], dq[j], out=tmp)
+            k1[i] -= tmp
+            np.multiply(dp[j], fq[k], out=km[i])
+            np.multiply(dp[k], fq[j], out=tmp)
+            km[i] -= tmp
+            np.multiply(fp[j], dq[k], out=tmp)
+            km[i] += tmp
+            np.multiply(fp[k], dq[j], out=tmp)
+            km[i] -= tmp
+        # (xf + λ·xd)·(k0 + λ·km + λ²·k1), summed over each mesh's pairs
+        out = np.empty((4, len(self.starts)))
+        powers = [[(xf, k0)], [(xd, k0), (xf, km)], [(xd, km), (xf, k1)], [(xd, k1)]]
+        for n, products in enumerate(powers):
+            terms = [(x[i], y[i]) for x, y in products for i in range(3)]
+            np.multiply(*terms[0], out=acc)
+            for x, y in terms[1:]:
+                np.multiply(x, y, out=tmp)
+                acc += tmp
+            out[n] = np.add.reduceat(acc, self.starts)
+        return out.T / 6.0
+
+
+class GeneratedVolume:
+    """Signed volume of a closed mesh whose vertices are fixed linear combinations of a few
+    generator vectors, as a cubic in a factor λ that scales some of the generators.
+
+    With vertices ``v = R @ G`` (R: (N, n) fixed coefficients, G: (n, 3) generators), the
+    divergence-theorem volume is a fixed combination of the determinants det(G_a, G_b, G_c)
+    of generator triples: (1/6)·Σ_t w_t·det(G_a, G_b, G_c). The weights follow once from the
+    face pairs (:func:`pair_faces`); generator g scales with λ^power[g] (0 or 1), so each
+    triple adds to one power of λ. For a tube of elliptic rings (generators: each ring's
+    centre and semi-axes) a few hundred triples replace a thousand faces.
+
+    Parameters
+    ----------
+    coefficients
+        (N, n) vertex coefficients R.
+    quads
+        (Q, 4) face pairs of the mesh from :func:`pair_faces`.
+    power
+        (n,) 0 for a generator that stays, 1 for one that scales with λ.
+    """
+
+    def __init__(self, coefficients: np.ndarray, quads: np.ndarray, power: np.ndarray):
+        r = np.asarray(coefficients, dtype=float)
+        n = r.shape[1]
+        # each pair adds det(u − w, p, q): expand the three rows over their generators
+        rows = [r[quads[:, 0]] - r[quads[:, 1]], r[quads[:, 2]], r[quads[:, 3]]]
+        width = [int((x != 0).sum(1).max()) for x in rows]
+        # per row its nonzero columns first (then padding), and their coefficients
+        index = [np.argsort(x == 0, axis=1, kind="stable")[:, :k]
+                 for x, k in zip(rows, width, strict=True)]
+        (xi, yi, zi), (xv, yv, zv) = index, [np.take_along_axis(x, i, 1)
+                                             for x, i in zip(rows, index, strict=True)]
+        shape = (len(quads), *width)
+        a = np.broadcast_to(xi[:, :, None, None], shape).ravel()
+        b = np.broadcast_to(yi[:, None, :, None], shape).ravel()
+        c = np.broadcast_to(zi[:, None, None, :], shape).ravel()
+        w = (xv[:, :, None, None] * yv[:, None, :, None] * zv[:, None, None, :]).ravel()
+        keep = (w != 0) & (a != b) & (b != c) & (a != c)
+        triple = np.stack([a[keep], b[keep], c[keep]], 1)
+        # det is antisymmetric: sort each triple, with the sign of the permutation
+        order = np.argsort(triple, axis=1)
+        inversions = ((order[:, 0] > order[:, 1]).astype(int) + (order[:, 0] > order[:, 2])
+                      + (order[:, 1] > order[:, 2]))
+        triple = np.take_along_axis(triple, order, 1)
+        key = (triple[:, 0] * n + triple[:, 1]) * n + triple[:, 2]
+        keys, where = np.unique(key, return_inverse=True)
+        weight = np.bincount(where, weights=(1 - 2 * (inversions % 2)) * w[keep])
+        # cancelling sums (e.g. of cos θ round a ring) leave rounding noise: drop it
+        keep = np.abs(weight) > 1e-12 * np.abs(weight).max()
+        keys, weight = keys[keep], weight[keep]
+        self.triples = np.stack([keys // (n * n), keys // n % n, keys % n])  # (3, T)
+        self.weights = np.zeros((len(keys), 4))  # (T, 4): per power of λ, over 6
+        self.weights[np.arange(len(keys)), np.asarray(power)[self.triples].sum(0)] = weight / 6
+
+    def __call__(self, generators: np.ndarray) -> np.ndarray:
+        """Coefficients (..., 4) with V(λ) = c0 + c1·λ + c2·λ² + c3·λ³ for generators
+        (..., n, 3) (leading axes: several meshes of this topology). Give positions relative
+        to a point near the mesh: far from the origin the determinants cancel."""
+        a, b, c = (np.take(generators, t, axis=-2) for t in self.triples)
+        return dot3(a, cross3(b, c)) @ self.weights
 
 
 def is_closed_oriented(faces: np.ndarray) -> bool:

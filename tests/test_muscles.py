@@ -173,3 +173,66 @@ def test_per_muscle_k(body):
     assert st.volume / st.rest_volume == pytest.approx(1.8**2, rel=1e-3)
     assert fr.muscle_states["biceps_brachii_l"].volume == pytest.approx(
         fr.muscle_states["biceps_brachii_l"].rest_volume, rel=1e-3)
+
+
+def test_all_muscles_together_match_each_alone(body):
+    """Body.frame evaluates every muscle in one batched system; each muscle evaluated on its
+    own (a system of one) gives the same state."""
+    sk = body.skeleton
+    k = {"biceps_brachii_r": 1.7, "deltoid_l": 0.6, "triceps_brachii_l": 2.5}
+    for values in random_poses(sk, 3, seed=11):
+        fr = body.frame(values, k=k)
+        for name, model in body.muscles.items():
+            alone = model.evaluate(fr.node_rotations, fr.node_translations, k.get(name, 1.0))
+            together = fr.muscle_states[name]
+            for f in ("k", "rest_length", "length", "belly_rest_length", "belly_length",
+                      "radius_scale", "rest_volume", "volume_correction"):
+                assert getattr(together, f) == pytest.approx(getattr(alone, f), rel=1e-12,
+                                                             abs=1e-15), (name, f)
+            assert together.heads.keys() == alone.heads.keys()
+            np.testing.assert_allclose(together.mesh.vertices, alone.mesh.vertices, atol=1e-12)
+            assert np.array_equal(together.mesh.faces, alone.mesh.faces)
+            for key in ("tendon", "fibre"):
+                np.testing.assert_allclose(together.mesh.attributes[key],
+                                           alone.mesh.attributes[key], atol=1e-12)
+
+
+def test_volume_cubics_are_the_mesh_volume(body):
+    """Every muscle's faces pair up across edges, and the cubic V(λ) of vertices moving along
+    straight lines is the divergence-theorem volume at every λ."""
+    from muscletrace.mesh import VolumeCubics, pair_faces, signed_volume
+
+    fr = body.frame(random_poses(body.skeleton, 1, seed=12)[0])
+    rng = np.random.default_rng(13)
+    meshes = list(fr.muscles.values())
+    pairs = [pair_faces(m.faces) for m in meshes]
+    assert all(2 * len(p) == len(m.faces) for p, m in zip(pairs, meshes, strict=True))
+    start = np.cumsum([0] + [len(m.vertices) for m in meshes])
+    base = np.concatenate([m.vertices for m in meshes])
+    offsets = rng.normal(scale=0.002, size=base.shape)
+    cubic = VolumeCubics(np.concatenate([p + s for p, s in zip(pairs, start[:-1], strict=True)]),
+                         np.cumsum([0] + [len(p) for p in pairs[:-1]]), len(base))
+    coeffs = cubic(base, offsets, origin=base.mean(0))
+    for lam in (0.0, 0.5, 2.0):
+        moved = base + lam * offsets
+        for i, m in enumerate(meshes):
+            own = moved[start[i]:start[i + 1]]
+            expected = signed_volume(own - own[0], m.faces)  # about a point of its own
+            got = coeffs[i] @ lam ** np.arange(4)
+            assert got == pytest.approx(expected, rel=1e-12)
+
+
+def test_body_far_from_the_origin_keeps_its_volumes(body):
+    """Moving the whole body 5 m changes nothing but the position: the volume correction does
+    not lose digits to the distance from the origin."""
+    sk = body.skeleton
+    values = random_poses(sk, 1, seed=14)[0]
+    values[[sk.channel_index[f"root.translation[{i}]"] for i in range(3)]] = 0.0
+    near = body.frame(values).muscle_states
+    values[[sk.channel_index[f"root.translation[{i}]"] for i in range(3)]] = (5.0, -5.0, 5.0)
+    far = body.frame(values).muscle_states
+    shift = np.array([5.0, -5.0, 5.0])
+    for name, st in near.items():
+        assert far[name].volume_correction == pytest.approx(st.volume_correction, rel=1e-9)
+        assert far[name].volume == pytest.approx(st.volume, rel=1e-9)
+        np.testing.assert_allclose(far[name].mesh.vertices - shift, st.mesh.vertices, atol=1e-9)

@@ -12,16 +12,26 @@ paper's formula again.
 Cross-sections are placed at *stations*: two rings across the origin tendon and three across the
 insertion tendon at fixed arclength, and the belly rings uniformly in belly fraction v, so the
 swept volume scales exactly with the formula above (Pappus' theorem for the swept solid).
+
+A :class:`MuscleModel` is one muscle compiled once per body (topology, stations, rest
+measurements). A :class:`MuscleSystem` evaluates many models per frame in a handful of vectorised
+steps: all paths of all muscles at once, then the rings of every group of muscles with equal
+topology (each ring is a fixed basis times its station's centre and semi-axes, so a group's rings
+are one matrix product), then one volume correction for all meshes, whose volumes are cubics in
+the correction factor. Evaluating a single model is a system of one.
 """
 
 from __future__ import annotations
 
+import math
+import threading
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from ..body.skeleton import Skeleton
-from ..mesh import Mesh, cross3, signed_volume
+from ..mesh import GeneratedVolume, Mesh, VolumeCubics, cross3, dot3, pair_faces
 from .anatomy import MuscleSpec
 from .paths import PathBundle, arclength, points_at
 from .shapes import BranchLayout, TubeLayout
@@ -59,18 +69,24 @@ class MuscleState:
         return self.mesh.volume
 
 
+def _length(v: np.ndarray) -> np.ndarray:
+    """Euclidean length over the last axis, kept as a length-1 axis."""
+    return np.sqrt(dot3(v, v))[..., None]
+
+
 def _normalise(v: np.ndarray) -> np.ndarray:
-    return v / np.maximum(np.linalg.norm(v, axis=-1, keepdims=True), 1e-12)
+    return v / np.maximum(_length(v), 1e-12)
 
 
 def polyline_tangents(points: np.ndarray, fallback: np.ndarray) -> np.ndarray:
-    """Unit tangents (J, 3) of a polyline of station points by central differences; where the
-    polyline is degenerate (coincident points) the ``fallback`` tangent is used."""
+    """Unit tangents (..., J, 3) of polylines of station points (..., J, 3) by central
+    differences; where a polyline is degenerate (coincident points) the ``fallback`` tangent is
+    used."""
     d = np.empty_like(points)
-    d[1:-1] = points[2:] - points[:-2]
-    d[0] = points[1] - points[0]
-    d[-1] = points[-1] - points[-2]
-    n = np.linalg.norm(d, axis=-1, keepdims=True)
+    d[..., 1:-1, :] = points[..., 2:, :] - points[..., :-2, :]
+    d[..., 0, :] = points[..., 1, :] - points[..., 0, :]
+    d[..., -1, :] = points[..., -1, :] - points[..., -2, :]
+    n = _length(d)
     return np.where(n > 1e-9, d / np.maximum(n, 1e-12), fallback)
 
 
@@ -80,6 +96,18 @@ def belly_profile(v: np.ndarray, peak: float, tendon_ratio: float) -> np.ndarray
     alpha = np.log(0.5) / np.log(np.clip(peak, 0.05, 0.95))
     phi = np.sin(np.pi * np.clip(v, 0.0, 1.0) ** alpha) ** 0.8
     return np.sqrt(tendon_ratio**2 + (1.0 - tendon_ratio**2) * phi)
+
+
+def frame_vectors(n_o: np.ndarray, n_i: np.ndarray, tangent: np.ndarray,
+                  u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Section axes (e1, e2), each (..., J, 3), at stations with unit ``tangent`` (..., J, 3).
+
+    The depth axis e2 follows the muscle's normal, blended from its origin bone's direction
+    ``n_o`` to its insertion bone's ``n_i`` (both broadcast against ``tangent``) by the
+    arclength fraction ``u`` (..., J), and made perpendicular to the tangent."""
+    n = _normalise((1.0 - u)[..., None] * n_o + u[..., None] * n_i)
+    e2 = _normalise(n - dot3(n, tangent)[..., None] * tangent)
+    return cross3(e2, tangent), e2
 
 
 class MuscleModel:
@@ -95,6 +123,7 @@ class MuscleModel:
         self.paths = [spec.paths[i] for i in order]
         self.radii = spec.radii[order]
         self.head_names = [spec.head_names[i] for i in order]
+        self.main = len(self.paths) // 2 if self.shape == "fan" else 0  # the path it reports
         self.bundle = PathBundle.stack(self.paths)
         samples = self.bundle.sample(rot0, trans0)
         self.rest_length = arclength(samples)[:, -1]
@@ -119,28 +148,41 @@ class MuscleModel:
         self.tendon_weight = np.clip((self.thick_ratio[:, None] + 0.3 - self.profile) / 0.3,
                                      0.0, 1.0)[0]
         self.tendon_weight[self.kind != 1] = 1.0
-        if self.shape in ("fusiform", "fan"):
-            self.layout = TubeLayout(n_st, RING_VERTICES[self.shape], spec.mirrored)
-            self.theta = 2 * np.pi * np.arange(self.layout.m) / self.layout.m
-        else:
+        self.multi_headed = self.shape in ("bicipital", "tricipital")
+        self.sheet_rest_area = 1.0
+        self.rest_volume = 0.0  # no volume correction until the rest volume is known
+        if self.multi_headed:
             self.split = int(np.flatnonzero((self.kind == 1) & (self.param >= spec.merge))[0])
             self.layout = BranchLayout(len(self.paths), HEAD_ARC, SEAM, self.split,
                                        n_st - self.split, spec.mirrored)
-            self.start_angle = self._start_angle(rot0, trans0)
-            self.head_theta = [self.layout.head_angles(h, self.start_angle)
-                               for h in range(len(self.paths))]
-            self.common_theta = self.start_angle + 2 * np.pi * np.arange(
-                self.layout.common_m) / self.layout.common_m
-        if self.shape == "fan":
-            self.sheet_rest_area = 1.0
-            self.sheet_rest_area = self._sheet_area(self._stations(rot0, trans0, 1.0)["points"])
+            self._set_start_angle(0.0)
+        else:
+            self.layout = TubeLayout(n_st, RING_VERTICES[self.shape], spec.mirrored)
+            self.theta = 2 * np.pi * np.arange(self.layout.m) / self.layout.m
         self.faces = self.layout.faces()
-        self._belly_vertex = self.kind[self._station_of_vertex()] == 1
-        self.rest_volume = 0.0
-        mesh, _ = self._build(rot0, trans0, 1.0)
-        self.rest_volume = signed_volume(mesh.vertices, self.faces)
+        self.quads = pair_faces(self.faces)
+        self.vertex_station = self.layout.stations()  # station index of every vertex
+        self.tendon_attribute = self.tendon_weight[self.vertex_station]
+        # rest measurements by the per-frame evaluator itself (a system of this muscle alone):
+        # a multi-headed muscle places its split ring, a fan measures its sheet (the stations
+        # need neither), then the uncorrected rest mesh gives the rest volume
+        if self.multi_headed or self.shape == "fan":
+            alone = MuscleSystem([self])
+            stations = alone.stations(rot0, trans0, np.ones(len(self.paths)))
+            group = alone.groups[0]
+            if self.multi_headed:
+                centre, _, e1, e2 = group.common_frame(stations, rot0)
+                self._set_start_angle(self._start_angle(centre[0, 0], e1[0, 0], e2[0, 0],
+                                                        stations.points))
+            else:
+                self.sheet_rest_area = float(group.sheet_area(stations)[0])
+        self.main_rest_length = float(self.rest_length[self.main])
+        self.main_belly_rest = float(self.belly_rest[self.main])
+        rest_state = MuscleSystem([self]).evaluate(rot0, trans0, 1.0)[self.name]
+        self.rest_volume = float(rest_state.volume)
         if self.rest_volume <= 0:
             raise ValueError(f"{self.name}: rest mesh is inside out")
+        self._alone: MuscleSystem | None = None
 
     # -- compile-time helpers --------------------------------------------------------------
     def _head_order(self, spec: MuscleSpec, rot0, trans0) -> list[int]:
@@ -162,257 +204,522 @@ class MuscleModel:
         ang = [np.arctan2((m - centre) @ e2, (m - centre) @ e1) for m in mid]
         return list(np.argsort(ang))
 
-    def _start_angle(self, rot0, trans0) -> float:
+    def _start_angle(self, centre: np.ndarray, e1: np.ndarray, e2: np.ndarray,
+                     points: np.ndarray) -> float:
         """Split-ring angle of vertex 0, so each head's arc is centred on that head: head h
         (counter-clockwise order) gets the arc centred at ψ0 + 2πh/n, with ψ0 the circular mean
-        of the heads' angles less their slots (symmetric, so a mirrored muscle mirrors)."""
-        geo = self._stations(rot0, trans0, 1.0)
-        j = self.split
-        centre = geo["common_centre"][0]
-        e1, e2 = geo["common_e1"][0], geo["common_e2"][0]
-        d = geo["points"][:, j - 1] - centre
+        of the heads' angles less their slots (symmetric, so a mirrored muscle mirrors).
+
+        ``centre``, ``e1``, ``e2`` (3,) are the common belly's first station and section axes at
+        rest, ``points`` (n, J, 3) the heads' station points."""
+        d = points[:, self.split - 1] - centre
         n = len(self.paths)
         psi = np.arctan2(d @ e2, d @ e1) - 2 * np.pi * np.arange(n) / n
         mean = np.arctan2(np.sin(psi).mean(), np.cos(psi).mean())
         return float(mean - np.pi / n)
 
-    # -- per frame -------------------------------------------------------------------------
-    def _frame_vectors(self, rot, tangent, u):
-        n_o = rot[self.spec.normal_nodes[0]] @ self.spec.normal
-        n_i = rot[self.spec.normal_nodes[1]] @ self.spec.normal
-        n = _normalise((1.0 - u)[..., None] * n_o + u[..., None] * n_i)
-        e2 = _normalise(n - np.sum(n * tangent, -1, keepdims=True) * tangent)
-        return cross3(e2, tangent), e2
+    def _set_start_angle(self, angle: float) -> None:
+        """Place the split ring's vertex 0 at ``angle`` and the heads' ring angles to match."""
+        self.start_angle = angle
+        self.head_theta = [self.layout.head_angles(h, angle) for h in range(len(self.paths))]
+        self.common_theta = angle + 2 * np.pi * np.arange(
+            self.layout.common_m) / self.layout.common_m
 
-    def _stations(self, rot, trans, k):
-        samples = self.bundle.sample(rot, trans)
+    # -- per frame -------------------------------------------------------------------------
+    def evaluate(self, rotations: np.ndarray, translations: np.ndarray, k: float) -> MuscleState:
+        """The muscle for one frame's node transforms (N, 3, 3), (N, 3) and thickness k."""
+        if self._alone is None:
+            self._alone = MuscleSystem([self])
+        return self._alone.evaluate(rotations, translations, k)[self.name]
+
+
+@dataclass
+class Stations:
+    """Every path of a :class:`MuscleSystem` in one frame: dense samples and the stations.
+
+    Arrays have one row per path (P); station arrays are padded to the longest muscle (J)."""
+
+    samples: np.ndarray  # (P, S, 3) dense samples of the path
+    length: np.ndarray  # (P,) path length
+    belly: np.ndarray  # (P,) belly length
+    scale: np.ndarray  # (P,) belly radius scale k·sqrt(Lb0 / Lb)
+    section: np.ndarray  # (P, J) section scale: ``scale`` in the belly, k in the tendons
+    points: np.ndarray  # (P, J, 3) station positions
+    tangent: np.ndarray  # (P, J, 3) unit path tangents at the stations
+    u: np.ndarray  # (P, J) arclength fraction of the stations
+    axis_a: np.ndarray  # (P, J, 3) the path's own elliptic section: semi-axis a·e1 ...
+    axis_b: np.ndarray  # (P, J, 3) ... and b·e2 (used by tubes and heads, not by fans)
+
+
+@dataclass
+class GroupMeshes:
+    """Where one group of muscles (G muscles of V vertices each) writes its meshes: views
+    (G, V, 3) of the system's arrays. A vertex is ``fixed + λ·offset``: on the belly ``fixed``
+    is the centre its section scales about and ``offset`` the way out to the surface; off the
+    belly ``fixed`` is the vertex and ``offset`` zero. ``fibre`` is the fibre direction."""
+
+    fixed: np.ndarray
+    offsets: np.ndarray
+    fibre: np.ndarray
+
+
+def _ring_terms(centre: np.ndarray, axis_a: np.ndarray, axis_b: np.ndarray,
+                belly: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Elliptic rings as ``basis @ terms`` with the basis [1, cos θ, sin θ] (M, 3): the fixed
+    terms (..., J, 3, 3) and the offset terms (..., J, 2, 3) of stations with centre and
+    semi-axis vectors (..., J, 3); ``belly`` (J, 1) is 1 on belly stations, 0 on tendons."""
+    tendon = 1.0 - belly
+    return (np.stack([centre, axis_a * tendon, axis_b * tendon], axis=-2),
+            np.stack([axis_a * belly, axis_b * belly], axis=-2))
+
+
+def _ring_basis(theta: np.ndarray) -> np.ndarray:
+    """[1, cos θ, sin θ] (..., M, 3) for ring angles θ (..., M)."""
+    return np.stack([np.ones_like(theta), np.cos(theta), np.sin(theta)], axis=-1)
+
+
+class _Group:
+    """Muscles of one topology, evaluated together. ``paths`` (G, H) are the rows of each
+    muscle's paths in the system's :class:`Stations`."""
+
+    def __init__(self, models: list[MuscleModel], paths: np.ndarray):
+        self.models = models
+        self.paths = paths
+        first = models[0]
+        self.layout = first.layout
+        self.n_stations = len(first.kind)
+        self.belly = first.kind == 1  # (J,) belly stations
+        self.belly_weight = self.belly[:, None].astype(float)  # (J, 1): 1 on the belly, else 0
+        self.vertex_station = first.vertex_station
+        self.radii = np.stack([m.radii for m in models])  # (G, H, 2)
+        self.profile = np.stack([m.profile for m in models])  # (G, H, J)
+
+    #: whether :meth:`volume_cubics` gives the volumes (else the system takes them from the
+    #: meshes' faces)
+    own_volumes = False
+
+    def build(self, st: Stations, rot: np.ndarray, k: np.ndarray,
+              out: GroupMeshes) -> np.ndarray | None:
+        """Write the group's meshes for one frame into ``out``; ``k`` (G,) per muscle. Returns
+        the muscles' radius scales (G,) where the group reports its own, else None."""
+        raise NotImplementedError
+
+    def volume_cubics(self, st: Stations, origin: np.ndarray) -> np.ndarray:
+        """Coefficients (G, 4) of the volumes V(λ) of the meshes :meth:`build` writes, taken
+        about ``origin`` (3,); only for groups with ``own_volumes``."""
+        raise NotImplementedError
+
+
+class _TubeGroup(_Group):
+    """Fusiform muscles: one elliptic tube along the single path.
+
+    Every vertex is linear in the stations' centres and semi-axis vectors (and the poles), so
+    the volumes come from a few hundred determinants of those (:class:`GeneratedVolume`)."""
+
+    own_volumes = True
+
+    def __init__(self, models: list[MuscleModel], paths: np.ndarray):
+        super().__init__(models, paths)
+        self.basis = _ring_basis(models[0].theta)
+        # generators: per station its centre, a·e1 and b·e2 (the last two scale with λ on the
+        # belly), then the two poles
+        n_st, m = self.n_stations, self.layout.m
+        coefficients = np.zeros((self.layout.n_vertices, 3 * n_st + 2))
+        coefficients[0, 3 * n_st] = coefficients[-1, 3 * n_st + 1] = 1.0
+        rings = coefficients[1:-1].reshape(n_st, m, -1)
+        for j in range(n_st):
+            rings[j, :, 3 * j: 3 * j + 3] = self.basis
+        power = np.zeros(3 * n_st + 2, dtype=int)
+        power[:3 * n_st] = np.outer(self.belly, [0, 1, 1]).ravel()
+        # a mirrored muscle splits its quads along the other diagonal: other face pairs
+        self.volume_forms = []
+        for mirrored in (False, True):
+            members = [i for i, mod in enumerate(models) if mod.spec.mirrored == mirrored]
+            if members:
+                self.volume_forms.append((GeneratedVolume(
+                    coefficients, models[members[0]].quads, power), np.array(members)))
+
+    def build(self, st: Stations, rot: np.ndarray, k: np.ndarray,
+              out: GroupMeshes) -> np.ndarray | None:
+        p, j = self.paths[:, 0], self.n_stations
+        fixed, offsets = _ring_terms(st.points[p, :j], st.axis_a[p, :j], st.axis_b[p, :j],
+                                     self.belly_weight)
+        start, rings, end = self.layout.parts(out.fixed)
+        o_start, o_rings, o_end = self.layout.parts(out.offsets)
+        np.matmul(self.basis, fixed, out=rings)
+        np.matmul(self.basis[:, 1:], offsets, out=o_rings)
+        start[...], end[...] = st.samples[p, 0], st.samples[p, -1]
+        o_start[...] = o_end[...] = 0.0
+        # (mode "clip": with "raise" np.take buffers its output)
+        np.take(st.tangent[p, :j], self.vertex_station, axis=1, out=out.fibre, mode="clip")
+        return None
+
+    def volume_cubics(self, st: Stations, origin: np.ndarray) -> np.ndarray:
+        p, j = self.paths[:, 0], self.n_stations
+        sections = np.stack([st.points[p, :j] - origin, st.axis_a[p, :j], st.axis_b[p, :j]],
+                            axis=2).reshape(len(p), 3 * j, 3)
+        poles = st.samples[p][:, [0, -1]] - origin
+        generators = np.concatenate([sections, poles], axis=1)
+        out = np.empty((len(p), 4))
+        for volume, members in self.volume_forms:
+            out[members] = volume(generators[members])
+        return out
+
+
+class _FanGroup(_Group):
+    """Fans with the same number of fibres: a sheet spanned by the fibres, thickened along its
+    normal; each ring crosses the sheet from the first fibre to the last and back."""
+
+    def __init__(self, models: list[MuscleModel], paths: np.ndarray):
+        super().__init__(models, paths)
+        theta = models[0].theta
+        n_f = paths.shape[1]
+        x = (np.cos(theta) + 1.0) * 0.5 * (n_f - 1)
+        i0 = np.minimum(x.astype(int), n_f - 2)  # fibre before each ring vertex
+        f = x - i0
+        # ring vertex m lies between fibres i0 and i0 + 1 of the sheet ...
+        across = np.zeros((len(theta), n_f))
+        across[np.arange(len(theta)), i0] = 1 - f
+        across[np.arange(len(theta)), i0 + 1] = f
+        # ... and sin θ of the local thickness off it along the sheet's normal
+        thick = across * np.sin(theta)[:, None]
+        self.fixed_basis = np.concatenate([across, thick], axis=1)  # (M, 2K)
+        self.offset_basis = thick  # (M, K)
+        self.sheet_rest_area = np.array([m.sheet_rest_area for m in models])
+
+    def sheet_area(self, st: Stations) -> np.ndarray:
+        """Area (G,) of each fan's belly: the quads between neighbouring fibres and belly
+        stations."""
+        belly = st.points[self.paths][:, :, :self.n_stations][:, :, self.belly]
+        a, b = belly[:, :-1, :-1], belly[:, 1:, :-1]
+        c, d = belly[:, 1:, 1:], belly[:, :-1, 1:]
+        return 0.5 * _length(cross3(c - a, d - b))[..., 0].sum(axis=(1, 2))
+
+    def build(self, st: Stations, rot: np.ndarray, k: np.ndarray,
+              out: GroupMeshes) -> np.ndarray | None:
+        j = self.n_stations
+        pts, tangent = st.points[self.paths, :j], st.tangent[self.paths, :j]  # (G, K, J, 3)
+        mid = pts.shape[1] // 2
+        width = pts[:, -1] - pts[:, 0]
+        centre_t = polyline_tangents(pts[:, mid], tangent[:, mid])
+        normal = _normalise(cross3(centre_t, width))
+        # the sheet's thickness takes the area change of its fibre grid (volume = area x
+        # thickness); for a fan whose width is held by its attachments this is k²·Lb0/Lb
+        area = self.sheet_area(st)
+        area_scale = np.where(self.belly, (k * k * self.sheet_rest_area / area)[:, None],
+                              (k * k)[:, None])
+        h = self.radii[:, :, 1:2] * self.profile * area_scale[:, None]  # (G, K, J)
+        thick = h.transpose(0, 2, 1)[..., None] * normal[:, :, None]  # (G, J, K, 3)
+        sheet = pts.transpose(0, 2, 1, 3)
+        start, rings, end = self.layout.parts(out.fixed)
+        o_start, o_rings, o_end = self.layout.parts(out.offsets)
+        belly = self.belly_weight[:, :, None]
+        np.matmul(self.fixed_basis, np.concatenate([sheet, thick * (1.0 - belly)], axis=2),
+                  out=rings)
+        np.matmul(self.offset_basis, thick * belly, out=o_rings)
+        ends = st.samples[self.paths[:, mid]]
+        start[...], end[...] = ends[:, 0], ends[:, -1]
+        o_start[...] = o_end[...] = 0.0
+        np.take(centre_t, self.vertex_station, axis=1, out=out.fibre, mode="clip")
+        return k * np.sqrt(self.sheet_rest_area / area)
+
+
+class _BranchGroup(_Group):
+    """Multi-headed muscles with the same heads and split station: one tube per head up to
+    the split, then the common belly of the heads' combined section, about their weighted
+    centreline."""
+
+    def __init__(self, models: list[MuscleModel], paths: np.ndarray):
+        super().__init__(models, paths)
+        self.split = models[0].split
+        self.normal = np.stack([m.spec.normal for m in models])
+        self.normal_nodes = np.array([m.spec.normal_nodes for m in models])
+        self.weight = (self.radii[:, :, 0] * self.radii[:, :, 1])[:, :, None, None]
+        self.tendon_radius = np.array([m.spec.tendon_radius for m in models])
+        self.aspect = np.array([m.spec.aspect for m in models])[:, None]
+        self.common_tendon = ~self.belly[self.split:]
+        self.head_basis = _ring_basis(np.stack([np.stack(m.head_theta) for m in models]))[
+            :, :, None]  # (G, H, 1, head_m, 3)
+        self.common_basis = _ring_basis(np.stack([m.common_theta for m in models]))[:, None]
+        lay: BranchLayout = self.layout
+        # seam spoke i of head h runs from the split ring's centre a fraction (i + 1)/(s + 1)
+        # towards the ring's vertex h·m: [cos, sin] weights (G, n, s, 2) of its section axes
+        frac = (np.arange(lay.s) + 1) / (lay.s + 1)
+        tips = self.common_basis[:, 0, lay.m * np.arange(lay.n), 1:]  # (G, n, 2)
+        self.spoke_basis = frac[:, None] * tips[:, :, None]
+        # fibre directions: row of each vertex in [head tangents (H·J); common tangents]
+        n_st, st = self.n_stations, self.vertex_station
+        index = lay.n * n_st + st - self.split
+        for h in range(lay.n):
+            block = slice(lay.head_pole(h), lay.head_pole(h) + 1 + lay.head_rings * lay.head_m)
+            index[block] = h * n_st + st[block]
+        self.fibre_index = index
+
+    def common_frame(self, st: Stations, rot: np.ndarray):
+        """Centreline (G, Jc, 3) of the common belly (the heads' stations weighted by their
+        section), its unit tangents and section axes e1, e2."""
+        c = slice(self.split, self.n_stations)
+        first = self.paths[:, 0]
+        centre = (st.points[self.paths, c] * self.weight).sum(1) / self.weight.sum(1)
+        tangent = polyline_tangents(centre, st.tangent[first, c])
+        n_o = np.einsum("gij,gj->gi", rot[self.normal_nodes[:, 0]], self.normal)
+        n_i = np.einsum("gij,gj->gi", rot[self.normal_nodes[:, 1]], self.normal)
+        e1, e2 = frame_vectors(n_o[:, None], n_i[:, None], tangent, st.u[first, c])
+        return centre, tangent, e1, e2
+
+    def build(self, st: Stations, rot: np.ndarray, k: np.ndarray,
+              out: GroupMeshes) -> np.ndarray | None:
+        sp, j, paths = self.split, self.n_stations, self.paths
+        poles, head_rings, common, seam, end = self.layout.parts(out.fixed)
+        o_poles, o_head_rings, o_common, o_seam, o_end = self.layout.parts(out.offsets)
+        fixed, offsets = _ring_terms(st.points[paths, :sp], st.axis_a[paths, :sp],
+                                     st.axis_b[paths, :sp], self.belly_weight[:sp])
+        np.matmul(self.head_basis, fixed, out=head_rings)
+        np.matmul(self.head_basis[..., 1:], offsets, out=o_head_rings)
+        # the common belly: the heads' sections added up, as an ellipse of the given aspect
+        centre, common_t, e1, e2 = self.common_frame(st, rot)
+        g = self.profile[:, :, sp:] * st.section[paths, sp:j]
+        area = np.sum(np.pi * self.radii[:, :, :1] * self.radii[:, :, 1:] * g ** 2, axis=1)
+        area = np.where(self.common_tendon, (np.pi * (k * self.tendon_radius) ** 2)[:, None],
+                        area)
+        a = np.sqrt(area / np.pi * self.aspect)
+        b = np.sqrt(area / np.pi / self.aspect)
+        fixed, offsets = _ring_terms(centre, a[..., None] * e1, b[..., None] * e2,
+                                     self.belly_weight[sp:])
+        np.matmul(self.common_basis, fixed, out=common)
+        np.matmul(self.common_basis[..., 1:], offsets, out=o_common)
+        # the seam lies on the split ring (a belly station): its centre, then the spokes
+        seam[...] = centre[:, :1]
+        o_seam[:, 0] = 0.0
+        o_seam[:, 1:] = (self.spoke_basis @ offsets[:, :1]).reshape(len(paths), -1, 3)
+        poles[...], end[...] = st.samples[paths, 0], st.samples[paths[:, 0], -1]
+        o_poles[...] = o_end[...] = 0.0
+        table = np.concatenate([st.tangent[paths, :j].reshape(len(paths), -1, 3), common_t],
+                               axis=1)
+        np.take(table, self.fibre_index, axis=1, out=out.fibre, mode="clip")
+        return None
+
+
+def _group_key(model: MuscleModel) -> tuple:
+    """Muscles with equal keys share a topology and are evaluated together."""
+    return (model.shape, len(model.paths), getattr(model, "split", None))
+
+
+def _solve_lambda2(coeffs: Sequence[float], target: float) -> float:
+    """The section scale² λ² at which the volume c0 + c1·λ + c2·λ² + c3·λ³ reaches ``target``.
+
+    Brackets the root in λ² (the volume grows monotonically with the section size), then
+    regula falsi with the Illinois modification; usually 1-2 evaluations. Returns 1 when the
+    volume at λ = 1 is already within :data:`TOLERANCE`."""
+    c0, c1, c2, c3 = coeffs
+
+    def volume(lam2: float) -> float:
+        lam = math.sqrt(lam2)
+        return c0 + lam * (c1 + lam * (c2 + lam * c3))
+
+    lo, v_lo = 1.0, c0 + c1 + c2 + c3
+    if abs(v_lo / target - 1.0) < TOLERANCE:
+        return 1.0
+    step = target / v_lo if v_lo > 0 else 4.0
+    hi = min(max(step, 1.0 / 64.0), 64.0)
+    v_hi = volume(hi)
+    while (v_hi - target) * (v_lo - target) > 0 and LAMBDA2_RANGE[0] < hi < LAMBDA2_RANGE[1]:
+        lo, v_lo = hi, v_hi
+        hi = min(max(hi * (4.0 if v_hi < target else 0.25), LAMBDA2_RANGE[0]), LAMBDA2_RANGE[1])
+        v_hi = volume(hi)
+    lam2, side = hi, 0
+    for _ in range(40):
+        if abs(v_hi / target - 1.0) < TOLERANCE or (v_hi - target) * (v_lo - target) > 0:
+            lam2 = hi
+            break
+        lam2 = hi - (v_hi - target) * (hi - lo) / (v_hi - v_lo)
+        v = volume(lam2)
+        if abs(v / target - 1.0) < TOLERANCE:
+            break
+        if (v - target) * (v_hi - target) < 0:
+            lo, v_lo = hi, v_hi
+            side = 0
+        elif side == 1:
+            v_lo = target + (v_lo - target) / 2.0
+        else:
+            side = 1
+        hi, v_hi = lam2, v
+    return lam2
+
+
+@dataclass(frozen=True)
+class _Block:
+    """One group's share of the system: its muscles and vertices, in system order."""
+
+    group: _Group
+    muscles: slice
+    vertices: slice
+
+    def view(self, array: np.ndarray) -> np.ndarray:
+        """The group's vertices of ``array`` (N, 3) as (G, V, 3)."""
+        return array[self.vertices].reshape(len(self.group.models), -1, 3)
+
+
+class MuscleSystem:
+    """Several compiled muscles evaluated together, one frame at a time.
+
+    Per frame: the paths and stations of every muscle at once, then the rings of each group of
+    muscles with equal topology (written straight into one vertex array), then one volume
+    correction for all meshes. The system keeps scratch arrays between frames (fresh large
+    arrays cost a page fault per 4 KiB), so calls to :meth:`evaluate` are serialised.
+
+    Parameters
+    ----------
+    models
+        The muscles (distinct names); :meth:`evaluate` returns their states in this order.
+    """
+
+    def __init__(self, models: Sequence[MuscleModel]):
+        self.models = list(models)
+        if len({m.name for m in self.models}) != len(self.models):
+            raise ValueError("muscle names in a system must be distinct")
+        members: dict[tuple, list[MuscleModel]] = {}
+        for m in self.models:
+            members.setdefault(_group_key(m), []).append(m)
+        # system order: the muscles group by group; every per-muscle array below follows it
+        ordered = self._ordered = [m for group in members.values() for m in group]
+        n_paths = np.array([len(m.paths) for m in ordered])
+        first_path = np.concatenate([[0], np.cumsum(n_paths)[:-1]])
+        self.vertex_start = np.concatenate([[0], np.cumsum([m.layout.n_vertices
+                                                            for m in ordered])])
+        self.blocks: list[_Block] = []
+        start = 0
+        for key, group in members.items():
+            stop = start + len(group)
+            rows = first_path[start:stop, None] + np.arange(key[1])
+            kind = {"fusiform": _TubeGroup, "fan": _FanGroup}.get(key[0], _BranchGroup)
+            self.blocks.append(_Block(kind(group, rows), slice(start, stop),
+                                      slice(self.vertex_start[start], self.vertex_start[stop])))
+            start = stop
+        self.groups = [b.group for b in self.blocks]
+        # all paths of all muscles, stations padded to the longest muscle
+        self.muscle_of_path = np.repeat(np.arange(len(ordered)), n_paths)
+        self.bundle = PathBundle.stack([p for m in ordered for p in m.paths])
+        j_max = max(len(m.kind) for m in ordered)
+
+        def per_path(rows: list[np.ndarray], **pad) -> np.ndarray:
+            return np.stack([np.pad(r, (0, j_max - len(r)), **pad) for r in rows])
+
+        kind = per_path([m.kind for m in ordered for _ in m.paths], constant_values=2)
+        self.origin_station, self.belly_station = kind == 0, kind == 1
+        self.param = per_path([m.param for m in ordered for _ in m.paths], mode="edge")
+        self.profile = per_path([p for m in ordered for p in m.profile], mode="edge")
+        self.radii = np.concatenate([m.radii for m in ordered])
+        self.normal = np.stack([m.spec.normal for m in ordered for _ in m.paths])
+        self.normal_nodes = np.array([m.spec.normal_nodes for m in ordered for _ in m.paths])
+        self.tendon_o = np.concatenate([m.tendon_o for m in ordered])
+        self.tendon_i = np.concatenate([m.tendon_i for m in ordered])
+        self.belly_rest = np.concatenate([m.belly_rest for m in ordered])
+        self.min_belly = MIN_BELLY * self.belly_rest
+        self.main_path = first_path + [m.main for m in ordered]  # the path each reports
+        self.heads = [[(n, int(first_path[i]) + h) for h, n in enumerate(m.head_names)]
+                      if m.multi_headed else [] for i, m in enumerate(ordered)]
+        # all meshes, concatenated in system order
+        n = int(self.vertex_start[-1])
+        self.tendon_attribute = np.concatenate([m.tendon_attribute for m in ordered])
+        self.rest_volume = np.array([m.rest_volume for m in ordered])
+        # the volumes of muscles whose group does not give them, from the meshes' faces
+        self.by_faces = np.array([i for b in self.blocks if not b.group.own_volumes
+                                  for i in range(b.muscles.start, b.muscles.stop)], dtype=int)
+        quads = [ordered[i].quads + self.vertex_start[i] for i in self.by_faces]
+        self.volumes = VolumeCubics(np.concatenate(quads) if quads else np.zeros((0, 4), int),
+                                    np.cumsum([0] + [len(q) for q in quads[:-1]]), n)
+        self._fixed, self._offsets = np.empty((n, 3)), np.empty((n, 3))
+        self._lock = threading.Lock()
+
+    def stations(self, rotations: np.ndarray, translations: np.ndarray,
+                 k: np.ndarray) -> Stations:
+        """Paths and stations of every path for one frame; ``k`` (P,) per path."""
+        samples = self.bundle.sample(rotations, translations)
         cum = arclength(samples)
         length = cum[:, -1]
-        belly = np.maximum(length - self.tendon_o - self.tendon_i, MIN_BELLY * self.belly_rest)
-        kind, param = self.kind[None], self.param[None]
-        s = np.where(kind == 0, param * self.tendon_o[:, None],
-                     np.where(kind == 1, self.tendon_o[:, None] + param * belly[:, None],
+        belly = np.maximum(length - self.tendon_o - self.tendon_i, self.min_belly)
+        param = self.param
+        s = np.where(self.origin_station, param * self.tendon_o[:, None],
+                     np.where(self.belly_station, self.tendon_o[:, None] + param * belly[:, None],
                               (length - self.tendon_i)[:, None] + param * self.tendon_i[:, None]))
         points, tangent = points_at(samples, cum, s)
+        u = s / length[:, None]
         scale = k * np.sqrt(self.belly_rest / belly)  # the paper's r' = k r sqrt(|a|/|b|)
-        geo = {"samples": samples, "length": length, "belly": belly, "s": s, "points": points,
-               "tangent": tangent, "scale": scale, "u": s / length[:, None]}
-        if self.shape in ("bicipital", "tricipital"):
-            w = (self.radii[:, 0] * self.radii[:, 1])[:, None, None]
-            c = slice(self.split, None)
-            geo["common_centre"] = (points[:, c] * w).sum(0) / w.sum()
-            geo["common_tangent"] = polyline_tangents(geo["common_centre"], tangent[0, c])
-            e1, e2 = self._frame_vectors(rot, geo["common_tangent"], geo["u"][0, c])
-            geo["common_e1"], geo["common_e2"] = e1, e2
-        return geo
+        section = np.where(self.belly_station, scale[:, None], k[:, None])
+        n_o = np.einsum("pij,pj->pi", rotations[self.normal_nodes[:, 0]], self.normal)
+        n_i = np.einsum("pij,pj->pi", rotations[self.normal_nodes[:, 1]], self.normal)
+        e1, e2 = frame_vectors(n_o[:, None], n_i[:, None], tangent, u)
+        g = self.profile * section
+        return Stations(samples, length, belly, scale, section, points, tangent, u,
+                        (self.radii[:, :1] * g)[..., None] * e1,
+                        (self.radii[:, 1:] * g)[..., None] * e2)
 
-    def _build(self, rot, trans, k):
-        geo = self._stations(rot, trans, k)
-        if self.shape == "fusiform":
-            verts, centres = self._tube(geo, k, rot)
-        elif self.shape == "fan":
-            verts, centres = self._fan(geo, k)
+    def evaluate(self, rotations: np.ndarray, translations: np.ndarray,
+                 k: Mapping[str, float] | float = 1.0) -> dict[str, MuscleState]:
+        """Every muscle for one frame's node transforms (N, 3, 3), (N, 3).
+
+        ``k`` is one thickness factor for all muscles or a mapping muscle name -> k (1 for
+        muscles it does not name). Returns muscle name -> state, in the order of ``models``."""
+        ordered = self._ordered
+        if isinstance(k, Mapping):
+            k_muscle = np.array([float(k.get(m.name, 1.0)) for m in ordered])
         else:
-            verts, centres = self._branch(geo, k, rot)
-        geo["correction"] = 1.0
-        if self.rest_volume > 0:
-            verts, geo["correction"] = self._restore_volume(verts, centres, k * k
-                                                            * self.rest_volume)
-        attrs = {"tendon": self._tendon_attribute(len(verts)),
-                 "fibre": self._fibre_attribute(geo, len(verts))}
-        return Mesh(verts, self.faces, attrs), geo
+            k_muscle = np.full(len(ordered), float(k))
+        with self._lock:
+            st = self.stations(rotations, translations, k_muscle[self.muscle_of_path])
+            radius_scale = st.scale[self.main_path]
+            fibre = np.empty_like(self._fixed)
+            for b in self.blocks:
+                out = GroupMeshes(b.view(self._fixed), b.view(self._offsets), b.view(fibre))
+                own = b.group.build(st, rotations, k_muscle[b.muscles], out)
+                if own is not None:
+                    radius_scale[b.muscles] = own
+            vertices, correction = self._restore_volume(st, k_muscle, st.samples[:, 0].mean(0))
+        tendon = self.tendon_attribute.copy()
+        lengths, bellies, scales = st.length.tolist(), st.belly.tolist(), st.scale.tolist()
+        states = {}
+        for i, (model, main, k_i, r_i) in enumerate(zip(ordered, self.main_path.tolist(),
+                                                        k_muscle.tolist(),
+                                                        radius_scale.tolist(), strict=True)):
+            v = slice(self.vertex_start[i], self.vertex_start[i + 1])
+            states[model.name] = MuscleState(
+                name=model.name, shape=model.shape, k=k_i, rest_length=model.main_rest_length,
+                length=lengths[main], belly_rest_length=model.main_belly_rest,
+                belly_length=bellies[main], radius_scale=r_i, rest_volume=model.rest_volume,
+                volume_correction=correction[i],
+                mesh=Mesh(vertices[v], model.faces, {"tendon": tendon[v], "fibre": fibre[v]}),
+                heads={n: {"length": lengths[p], "belly_length": bellies[p],
+                           "radius_scale": scales[p]} for n, p in self.heads[i]})
+        return {m.name: states[m.name] for m in self.models}
 
-    def _restore_volume(self, verts, centres, target):
-        """Scale the belly sections about their centres by the factor λ that makes the mesh
-        volume exactly ``target``.
+    def _restore_volume(self, st: Stations, k: np.ndarray,
+                        origin: np.ndarray) -> tuple[np.ndarray, list[float]]:
+        """The vertices ``fixed + λ·offsets`` (N, 3) of the meshes just built, with each
+        mesh's λ making its volume exactly k² times its rest volume; returns the vertices and
+        the factors λ.
 
         The formula keeps volume for sections perpendicular to a gently curving path; where the
         path bends sharply round a joint the sections crowd on the inside of the bend and the
-        swept mesh loses a little volume (at 140° elbow flexion about 5 %). λ (reported as
-        ``volume_correction``, 1 for a straight path) gives it back. Secant iterations on
-        V(λ), which is close to a + b·λ² because section area grows with λ²."""
-        belly = self._belly_vertex
-        offsets = np.where(belly[:, None], verts - centres, 0.0)
-        fixed = np.where(belly[:, None], centres, verts)
-        def volume(lam2: float) -> float:
-            return signed_volume(fixed + np.sqrt(lam2) * offsets, self.faces)
-
-        # bracket the root in λ² (the volume grows monotonically with the section size), then
-        # regula falsi with the Illinois modification; usually 1-2 evaluations
-        lo, v_lo = 1.0, signed_volume(verts, self.faces)
-        if abs(v_lo / target - 1.0) < TOLERANCE:
-            return verts, 1.0
-        step = target / v_lo if v_lo > 0 else 4.0
-        hi = float(np.clip(step, 1.0 / 64.0, 64.0))
-        v_hi = volume(hi)
-        while (v_hi - target) * (v_lo - target) > 0 and LAMBDA2_RANGE[0] < hi < LAMBDA2_RANGE[1]:
-            lo, v_lo = hi, v_hi
-            hi = float(np.clip(hi * (4.0 if v_hi < target else 0.25), *LAMBDA2_RANGE))
-            v_hi = volume(hi)
-        lam2, side = hi, 0
-        for _ in range(40):
-            if abs(v_hi / target - 1.0) < TOLERANCE or (v_hi - target) * (v_lo - target) > 0:
-                lam2 = hi
-                break
-            lam2 = hi - (v_hi - target) * (hi - lo) / (v_hi - v_lo)
-            v = volume(lam2)
-            if abs(v / target - 1.0) < TOLERANCE:
-                break
-            if (v - target) * (v_hi - target) < 0:
-                lo, v_lo = hi, v_hi
-                side = 0
-            elif side == 1:
-                v_lo = target + (v_lo - target) / 2.0
-            else:
-                side = 1
-            hi, v_hi = lam2, v
-        lam1 = float(np.sqrt(lam2))
-        return fixed + lam1 * offsets, lam1
-
-    def _section_scale(self, geo, k):
-        """(P, J) multiplier of the rest section radii: k·sqrt(Lb0/Lb) in the belly, k in the
-        tendons."""
-        return np.where(self.kind[None] == 1, geo["scale"][:, None], k)
-
-    def _ellipse(self, centre, tangent, e1, e2, a, b, theta):
-        """Rings (J, M, 3) of semi-axes a, b (J,) at angles theta (M,)."""
-        return (centre[:, None] + a[:, None, None] * np.cos(theta)[None, :, None] * e1[:, None]
-                + b[:, None, None] * np.sin(theta)[None, :, None] * e2[:, None])
-
-    def _tube(self, geo, k, rot):
-        e1, e2 = self._frame_vectors(rot, geo["tangent"][0], geo["u"][0])
-        g = self.profile[0] * self._section_scale(geo, k)[0]
-        centre = geo["points"][0]
-        rings = self._ellipse(centre, geo["tangent"][0], e1, e2,
-                              self.radii[0, 0] * g, self.radii[0, 1] * g, self.theta)
-        centres = np.broadcast_to(centre[:, None], rings.shape)
-        ends = geo["samples"][0, [0, -1]]
-        verts = np.concatenate([ends[:1], rings.reshape(-1, 3), ends[1:]])
-        return verts, np.concatenate([ends[:1], centres.reshape(-1, 3), ends[1:]])
-
-    def _fan(self, geo, k):
-        pts = geo["points"]  # (K, J, 3)
-        n_f = pts.shape[0]
-        width = pts[-1] - pts[0]
-        centre_t = polyline_tangents(pts[n_f // 2], geo["tangent"][n_f // 2])
-        geo["fan_tangent"] = centre_t
-        normal = _normalise(cross3(centre_t, width))
-        w = np.cos(self.theta)
-        x = (w + 1.0) * 0.5 * (n_f - 1)
-        i0 = np.minimum(x.astype(int), n_f - 2)
-        f = (x - i0)[None, :, None]
-        sheet = (1 - f) * pts[i0].transpose(1, 0, 2) + f * pts[i0 + 1].transpose(1, 0, 2)
-        # the sheet's thickness takes the area change of its fibre grid (volume = area x
-        # thickness); for a fan whose width is held by its attachments this is k²·Lb0/Lb
-        area = self._sheet_area(pts)
-        area_scale = np.where(self.kind[None] == 1, k * k * self.sheet_rest_area / area, k * k)
-        geo["sheet_scale"] = float(k * np.sqrt(self.sheet_rest_area / area))
-        h = self.radii[:, 1:2] * self.profile * area_scale  # (K, J)
-        h_ring = (1 - f[..., 0]) * h[i0].T + f[..., 0] * h[i0 + 1].T  # (J, M)
-        rings = sheet + normal[:, None] * (h_ring * np.sin(self.theta)[None])[..., None]
-        mid = n_f // 2
-        ends = geo["samples"][mid, [0, -1]]
-        verts = np.concatenate([ends[:1], rings.reshape(-1, 3), ends[1:]])
-        return verts, np.concatenate([ends[:1], sheet.reshape(-1, 3), ends[1:]])
-
-    def _sheet_area(self, pts: np.ndarray) -> float:
-        """Area of a fan's belly: the quads between neighbouring fibres and belly stations."""
-        belly = pts[:, self.kind == 1]
-        a, b = belly[:-1, :-1], belly[1:, :-1]
-        c, d = belly[1:, 1:], belly[:-1, 1:]
-        return float(0.5 * np.linalg.norm(cross3(c - a, d - b), axis=-1).sum())
-
-    def _branch(self, geo, k, rot):
-        lay: BranchLayout = self.layout
-        verts = np.empty((lay.n_vertices, 3))
-        centres = np.empty((lay.n_vertices, 3))
-        scale = self._section_scale(geo, k)
-        g = self.profile * scale  # (H, J)
-        for h in range(lay.n):
-            sl = slice(0, self.split)
-            e1, e2 = self._frame_vectors(rot, geo["tangent"][h, sl], geo["u"][h, sl])
-            rings = self._ellipse(geo["points"][h, sl], geo["tangent"][h, sl], e1, e2,
-                                  self.radii[h, 0] * g[h, sl], self.radii[h, 1] * g[h, sl],
-                                  self.head_theta[h])
-            pole = lay.head_pole(h)
-            verts[pole] = centres[pole] = geo["samples"][h, 0]
-            block = slice(pole + 1, pole + 1 + rings.size // 3)
-            verts[block] = rings.reshape(-1, 3)
-            centres[block] = np.repeat(geo["points"][h, sl], rings.shape[1], axis=0)
-        c = slice(self.split, None)
-        area = np.sum(np.pi * self.radii[:, :1] * self.radii[:, 1:] * g[:, c] ** 2, axis=0)
-        tendon = self.kind[c] != 1
-        area[tendon] = np.pi * (k * self.spec.tendon_radius) ** 2
-        a = np.sqrt(area / np.pi * self.spec.aspect)
-        b = np.sqrt(area / np.pi / self.spec.aspect)
-        rings = self._ellipse(geo["common_centre"], geo["common_tangent"], geo["common_e1"],
-                              geo["common_e2"], a, b, self.common_theta)
-        block = slice(lay.common_start, lay.common_start + rings.size // 3)
-        verts[block] = rings.reshape(-1, 3)
-        centres[block] = np.repeat(geo["common_centre"], rings.shape[1], axis=0)
-        centre = geo["common_centre"][0]
-        verts[lay.seam_centre] = centres[lay.seam_centre] = centre
-        frac = (np.arange(lay.s) + 1) / (lay.s + 1)
-        for h in range(lay.n):
-            tip = rings[0, h * lay.m]
-            verts[lay.spoke(h)] = centre + frac[:, None] * (tip - centre)
-            centres[lay.spoke(h)] = centre
-        verts[lay.end_pole] = centres[lay.end_pole] = geo["samples"][0, -1]
-        return verts, centres
-
-    def _station_of_vertex(self) -> np.ndarray:
-        """Station index of every vertex (poles: first/last station), computed once."""
-        if getattr(self, "_vertex_station", None) is None:
-            lay = self.layout
-            st = np.zeros(lay.n_vertices, dtype=int)
-            if isinstance(lay, TubeLayout):
-                st[1:-1] = np.repeat(np.arange(lay.rings), lay.m)
-                st[-1] = lay.rings - 1
-            else:
-                for h in range(lay.n):
-                    st[lay.head_pole(h) + 1: lay.head_pole(h) + 1 + lay.head_rings * lay.head_m] = \
-                        np.repeat(np.arange(lay.head_rings), lay.head_m)
-                cs = lay.common_start
-                st[cs: cs + lay.common_rings * lay.common_m] = self.split + np.repeat(
-                    np.arange(lay.common_rings), lay.common_m)
-                st[lay.seam_centre: lay.end_pole] = self.split
-                st[lay.end_pole] = len(self.kind) - 1
-            self._vertex_station = st
-        return self._vertex_station
-
-    def _tendon_attribute(self, n: int) -> np.ndarray:
-        return self.tendon_weight[self._station_of_vertex()]
-
-    def _fibre_attribute(self, geo, n: int) -> np.ndarray:
-        """Fibre direction per vertex: the tangent of the centreline its ring belongs to."""
-        st = self._station_of_vertex()
-        if self.shape == "fusiform":
-            return geo["tangent"][0][st]
-        if self.shape == "fan":
-            return geo["fan_tangent"][st]
-        out = np.empty((n, 3))
-        lay: BranchLayout = self.layout
-        for h in range(lay.n):
-            block = slice(lay.head_pole(h), lay.head_pole(h) + 1 + lay.head_rings * lay.head_m)
-            out[block] = geo["tangent"][h][st[block]]
-        block = slice(lay.common_start, n)
-        out[block] = geo["common_tangent"][st[block] - self.split]
-        return out
-
-    def evaluate(self, rotations: np.ndarray, translations: np.ndarray, k: float) -> MuscleState:
-        """The muscle for one frame's node transforms (N, 3, 3), (N, 3) and thickness k."""
-        mesh, geo = self._build(rotations, translations, k)
-        main = len(self.paths) // 2 if self.shape == "fan" else 0
-        scale = geo.get("sheet_scale", float(geo["scale"][main]))
-        heads = {}
-        if self.shape in ("bicipital", "tricipital"):
-            heads = {n: {"length": float(geo["length"][i]), "belly_length": float(geo["belly"][i]),
-                         "radius_scale": float(geo["scale"][i])}
-                     for i, n in enumerate(self.head_names)}
-        return MuscleState(
-            name=self.name, shape=self.shape, k=float(k),
-            rest_length=float(self.rest_length[main]), length=float(geo["length"][main]),
-            belly_rest_length=float(self.belly_rest[main]),
-            belly_length=float(geo["belly"][main]), radius_scale=scale,
-            rest_volume=float(self.rest_volume), volume_correction=float(geo["correction"]),
-            mesh=mesh, heads=heads)
+        swept mesh loses a little volume (at 140° elbow flexion about 5 %). λ scales the belly
+        sections about their centres (reported as ``volume_correction``, 1 for a straight
+        path) and gives it back. The volume is a cubic in λ, from the meshes' faces
+        (:class:`muscletrace.mesh.VolumeCubics`) or from the generators of a group's meshes
+        (:meth:`_Group.volume_cubics`), so one pass serves every iteration of the root finding.
+        Muscles without a rest volume yet (while a model is compiled) keep λ = 1. The volumes
+        are taken about ``origin``, a point amid the muscles: far from the origin the
+        divergence-theorem sum cancels badly."""
+        coeffs = np.empty((len(k), 4))
+        if len(self.by_faces):
+            coeffs[self.by_faces] = self.volumes(self._fixed, self._offsets, origin)
+        for b in self.blocks:
+            if b.group.own_volumes:
+                coeffs[b.muscles] = b.group.volume_cubics(st, origin)
+        coeffs = coeffs.tolist()
+        target = (k * k * self.rest_volume).tolist()
+        lam = [math.sqrt(_solve_lambda2(c, t)) if r > 0 else 1.0
+               for c, t, r in zip(coeffs, target, self.rest_volume.tolist(), strict=True)]
+        factors = np.array(lam)
+        for b in self.blocks:  # scale the offsets in place: one broadcast per group
+            b.view(self._offsets)[...] *= factors[b.muscles, None, None]
+        return np.add(self._fixed, self._offsets), lam

@@ -19,6 +19,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..mesh import dot3
+
 #: dense samples per path (uniform in the spline parameter)
 SAMPLES = 49
 
@@ -96,22 +98,23 @@ class PathBundle:
             a, v, b = world[pi, ni - 1], world[pi, ni], world[pi, ni + 1]
             d = np.einsum("kij,kj->ki", rot[pi, ni], self.wrap[pi, ni])
             ab = b - a
-            t = np.clip(np.sum((v - a) * ab, 1) / np.maximum(np.sum(ab * ab, 1), 1e-12), 0, 1)
+            t = np.clip(dot3(v - a, ab) / np.maximum(dot3(ab, ab), 1e-12), 0, 1)
             line = a + t[:, None] * ab
-            depth = np.sum((v - line) * d, 1)
+            depth = dot3(v - line, d)
             world[pi, ni] = line + np.maximum(depth, 0.0)[:, None] * d
         return world
 
     def sample(self, rotations: np.ndarray, translations: np.ndarray) -> np.ndarray:
         """Dense world samples (P, S, 3) for one frame's node transforms (N, 3, 3), (N, 3)."""
-        world = self.control_points(rotations, translations)
-        return np.einsum("psn,pnj->psj", self.weights, world)
+        return self.weights @ self.control_points(rotations, translations)
 
 
 def arclength(samples: np.ndarray) -> np.ndarray:
     """Cumulative arclength (P, S) of dense samples (P, S, 3), starting at 0."""
-    seg = np.linalg.norm(np.diff(samples, axis=1), axis=2)
-    return np.concatenate([np.zeros((samples.shape[0], 1)), np.cumsum(seg, axis=1)], axis=1)
+    d = samples[:, 1:] - samples[:, :-1]
+    out = np.zeros(samples.shape[:2])
+    np.cumsum(np.sqrt(dot3(d, d)), axis=1, out=out[:, 1:])
+    return out
 
 
 def points_at(samples: np.ndarray, cumlen: np.ndarray, s: np.ndarray):
@@ -123,16 +126,16 @@ def points_at(samples: np.ndarray, cumlen: np.ndarray, s: np.ndarray):
     # one monotone key per path so a single searchsorted serves all paths
     offset = (np.arange(p) * (cumlen[:, -1].max() * 2.0 + 1.0))[:, None]
     keys = (cumlen + offset).ravel()
-    q = np.clip(s, 0.0, cumlen[:, -1:]) + offset
+    q = np.minimum(np.maximum(s, 0.0), cumlen[:, -1:]) + offset
     idx = np.searchsorted(keys, q.ravel(), side="right").reshape(q.shape) - 1
     base = (np.arange(p) * n)[:, None]
-    idx = np.clip(idx - base, 0, n - 2)
+    idx = np.minimum(np.maximum(idx - base, 0), n - 2) + base  # sample before each query
     flat = samples.reshape(-1, 3)
-    a = flat[(idx + base)]
-    b = flat[(idx + 1 + base)]
-    la = np.take_along_axis(cumlen, idx, axis=1)
-    lb = np.take_along_axis(cumlen, idx + 1, axis=1)
-    frac = np.clip((q - offset - la) / np.maximum(lb - la, 1e-12), 0.0, 1.0)[..., None]
+    a = np.take(flat, idx, axis=0)
+    b = np.take(flat, idx + 1, axis=0)
+    cum = cumlen.ravel()
+    la, lb = cum.take(idx), cum.take(idx + 1)
+    frac = np.minimum(np.maximum((q - offset - la) / np.maximum(lb - la, 1e-12), 0.0), 1.0)
     tangent = b - a
-    tangent /= np.maximum(np.linalg.norm(tangent, axis=-1, keepdims=True), 1e-12)
-    return a + frac * (b - a), tangent
+    tangent /= np.maximum(np.sqrt(dot3(tangent, tangent)), 1e-12)[..., None]
+    return a + frac[..., None] * (b - a), tangent

@@ -52,6 +52,17 @@ class TubeLayout:
     def ring(self, j: int) -> np.ndarray:
         return 1 + j * self.m + np.arange(self.m)
 
+    def stations(self) -> np.ndarray:
+        """Ring (station) index of every vertex (n_vertices,); the poles belong to the end rings."""
+        return np.concatenate([[0], np.repeat(np.arange(self.rings), self.m), [self.rings - 1]])
+
+    def parts(self, vertices: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Views of a vertex array (..., n_vertices, 3), contiguous in its last two axes, in this
+        layout (leading axes, e.g. one per muscle, are kept): the start pole (..., 3), the rings
+        (..., rings, m, 3) and the end pole; writing to them fills the array."""
+        rings = vertices[..., 1:-1, :].reshape(*vertices.shape[:-2], self.rings, self.m, 3)
+        return vertices[..., 0, :], rings, vertices[..., -1, :]
+
     def faces(self) -> np.ndarray:
         parts = [cap_faces(0, self.ring(0), start=True)]
         parts += [strip_faces(self.ring(j), self.ring(j + 1), self.mirrored)
@@ -112,6 +123,33 @@ class BranchLayout:
     @property
     def n_vertices(self) -> int:
         return self.end_pole + 1
+
+    def stations(self) -> np.ndarray:
+        """Station index of every vertex (n_vertices,): head ring j is station j, common ring j
+        station ``head_rings + j``; the seam lies on the split ring, the poles on the end rings."""
+        st = np.full(self.n_vertices, self.head_rings)
+        for h in range(self.n):
+            pole = self.head_pole(h)
+            st[pole] = 0
+            st[pole + 1: pole + 1 + self.head_rings * self.head_m] = np.repeat(
+                np.arange(self.head_rings), self.head_m)
+        st[self.common_start: self.seam_centre] = self.head_rings + np.repeat(
+            np.arange(self.common_rings), self.common_m)
+        st[self.end_pole] = self.head_rings + self.common_rings - 1
+        return st
+
+    def parts(self, vertices: np.ndarray) -> tuple[np.ndarray, ...]:
+        """Views of a vertex array (..., n_vertices, 3), contiguous in its last two axes, in this
+        layout (leading axes kept): the heads' poles (..., n, 3) and rings (..., n, head_rings,
+        head_m, 3), the common rings (..., common_rings, common_m, 3), the seam (..., 1 + n·s, 3:
+        the centre, then the spokes) and the insertion pole (..., 3)."""
+        lead = vertices.shape[:-2]
+        heads = vertices[..., :self.common_start, :].reshape(*lead, self.n, -1, 3)
+        head_rings = heads[..., 1:, :].reshape(*lead, self.n, self.head_rings, self.head_m, 3)
+        common = vertices[..., self.common_start: self.seam_centre, :].reshape(
+            *lead, self.common_rings, self.common_m, 3)
+        seam = vertices[..., self.seam_centre: self.end_pole, :]
+        return heads[..., 0, :], head_rings, common, seam, vertices[..., self.end_pole, :]
 
     def d_loop(self, h: int) -> np.ndarray:
         """Head h's loop on the split ring: its arc of the ring, then back across the seam."""
