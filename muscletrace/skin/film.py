@@ -1,0 +1,568 @@
+"""The per-frame skin: a thin film over the muscles and bones (Imai & Morita §2.4; METHOD.md §1.5,
+§3, §3b).
+
+The film minimises ``E = ε1·E_curv + ε2·E_dist`` over the vertex positions x of the fixed-topology
+rest skin:
+
+``E_curv = xᵀ L x``
+    the discrete membrane (area) energy with the cotangent Laplacian L of the rest skin (Pinkall &
+    Polthier, "Computing discrete minimal surfaces and their conjugates", 1993); its gradient is
+    the mean-curvature normal, so lowering it lowers the integrated mean curvature.
+``E_dist = Σ_i (A_i / ℓ²)·(d(x_i) − h_i)²``
+    with d the distance to the nearest muscle or bone surface (:mod:`.queries`), h_i the vertex's
+    soft-tissue thickness, A_i its rest area and ℓ = :data:`REFERENCE_LENGTH` (which makes the
+    two terms commensurable: at the defaults ε1 = 1, ε2 = 10 the film is smooth over about
+    ℓ·sqrt(ε1/ε2) ≈ 3 mm and shrinks a limb by about a tenth of a millimetre).
+
+The minimisation alternates closest points and a linear solve (the "local/global" iteration
+of Sorkine & Alexa's ARAP, 2007, here with the distance term linearised at the current closest
+points p_i = x_i − (d_i − h_i)·∇d_i): ``(ε1·L + ε2·W) x = ε2·W·p`` with W = diag(A_i / ℓ²). The
+matrix depends only on the body, the resolution and the weights, so it is factorised once (sparse
+LU with a nested-dissection ordering) and reused for every frame and iteration.
+
+The starting guess is linear blend skinning of the rest skin (Magnenat-Thalmann et al. 1988)
+with weights that start on the node of each vertex's nearest tissue and are diffused over the
+skin surface. Every vertex is bound to *own* tissue (what it lies over in the bind pose) and
+*foreign* tissue (what only comes near in other poses: the forearm for the skin over the biceps,
+the thigh for the hand). The distance term pulls a vertex to its own tissue's offset surface; a
+contact rule keeps it on its own side of the bisector between own and foreign tissue, so two
+skins pressed together share the gap instead of passing through each other; and after the solve
+a hard one-sided projection keeps every vertex out of the tissue (METHOD.md §3b).
+
+Optionally (``continuation=True``) a pose is reached from the bind pose in steps of at most 35°
+per joint, each carrying the last solution by the bones' incremental motion before re-solving.
+Measured here it does not reduce the self-intersections of deep creases and costs 4-6 times as
+much, so it is off by default. Either way the result depends only on the pose: frames stay
+independent.
+
+What this does not do (measured, see the tests marked xfail): deep creases (140° elbow, 150°
+knee) and the hands resting against the thighs still leave self-intersecting face pairs, and
+where the muscle meshes themselves overlap (calf against hamstrings) the skin can end a few
+millimetres inside one of them. The fix needs real contact handling (skin sliding out of the
+crease with its triangles shrinking), not a better projection.
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy import sparse
+from scipy.sparse import linalg as sla
+
+from ..mesh import Mesh, cross3, is_closed_oriented
+from .queries import KIND_BONE, KIND_SHEET, KIND_TUBE, Binding, TissueModel, candidate_pairs
+from .rest import RestSkin, resolution, rest_skin
+
+log = logging.getLogger(__name__)
+
+#: length (m) that makes the curvature and distance terms commensurable (see the module doc)
+REFERENCE_LENGTH = 0.01
+
+#: bump when the binding or the bone grids change, so stale disk caches are ignored
+BINDING_VERSION = 9
+
+#: outer iterations (closest points -> solve) per step
+ITERATIONS = 2
+
+#: vertices nearer the tissue than this fraction of their thickness are projected out
+FLOOR_FRACTION = 0.5
+
+#: whether the skin over two tissues in contact is kept on its own side of their bisector
+CONTACT = True
+
+#: thickness (m) assumed for the skin over foreign tissue, where two skins meet
+FOREIGN_THICKNESS = 0.004
+
+#: a foreign tissue takes part in contact where its distance gradient and the own tissue's
+#: make an angle above arccos(FACING) (they face each other across the vertex)
+FACING = -0.2
+
+#: where two skins are pressed together, a vertex may come this near (m) to its own tissue
+CONTACT_FLOOR = 0.0001
+
+#: poses (channel -> degrees) at which the binding looks for tissue that can come near the skin
+BINDING_POSES = (
+    {},
+    {"elbow_r.flexion": 145, "elbow_r.pronation": -75, "elbow_l.flexion": 145,
+     "elbow_l.pronation": -75},
+    {"elbow_r.flexion": 90, "elbow_l.flexion": 90},
+    {"knee_r.flexion": 150, "knee_l.flexion": 150},
+    {"knee_r.flexion": 80, "knee_l.flexion": 80},
+    {"hip_r.flexion": 110, "hip_l.flexion": 110, "knee_r.flexion": 120, "knee_l.flexion": 120},
+    {"shoulder_r.abduction": 100, "shoulder_r.rotation": -80, "elbow_r.flexion": 100,
+     "shoulder_l.abduction": 100, "shoulder_l.rotation": -80, "elbow_l.flexion": 100},
+    {"shoulder_r.flexion": 150, "shoulder_l.flexion": 150},
+    {"shoulder_r.abduction": 0, "shoulder_l.abduction": 0},
+)
+
+#: a primitive is bound to a vertex when it comes within this distance of the vertex's nearest
+#: primitive in some binding pose
+BIND_MARGIN = 0.008
+
+#: ... or when it comes within this distance of the vertex at all (creases: the other limb's
+#: tissue must be seen by the whole crease, not only by the vertices deepest inside it)
+BIND_REACH = 0.02
+
+
+def _nested_dissection(adjacency: sparse.csr_matrix, points: np.ndarray,
+                       leaf: int = 64) -> np.ndarray:
+    """A fill-reducing elimination order by geometric nested dissection (George 1973): split the
+    vertices at the median of the longest axis, order both halves recursively, the separator
+    (vertices of one half adjacent to the other) last."""
+    n = len(points)
+    out: list[np.ndarray] = []
+    stack = [(np.arange(n), False)]
+    while stack:
+        idx, emit = stack.pop()
+        if emit or len(idx) <= leaf:
+            out.append(idx)
+            continue
+        p = points[idx]
+        axis = int(np.argmax(p.max(0) - p.min(0)))
+        med = np.median(p[:, axis])
+        left, right = idx[p[:, axis] < med], idx[p[:, axis] >= med]
+        if not len(left) or not len(right):
+            out.append(idx)
+            continue
+        mask = np.zeros(n, dtype=bool)
+        mask[right] = True
+        sub = adjacency[left]
+        touches = np.asarray(sub.multiply(mask[None, :]).sum(1)).ravel() > 0
+        sep, left = left[touches], left[~touches]
+        # processed in reverse: left, right, then the separator
+        stack.append((sep, True))
+        stack.append((right, False))
+        stack.append((left, False))
+    return np.concatenate(out)
+
+
+def _facing(g_own: np.ndarray, g_foreign: np.ndarray, d_foreign: np.ndarray) -> np.ndarray:
+    """Where a vertex lies between its own and a foreign tissue (their distance gradients
+    point more than about 100° apart), so that the bisector between them is a meaningful contact
+    surface."""
+    return np.isfinite(d_foreign) & (np.einsum("ij,ij->i", g_own, g_foreign) < FACING) & CONTACT
+
+
+def _contact_step(deficit: np.ndarray, gphi: np.ndarray, limit: float = 0.01) -> np.ndarray:
+    """A Newton step along ∇φ = g_foreign − g_own that raises φ by ``deficit``, at most
+    ``limit`` long."""
+    n2 = np.maximum(np.einsum("ij,ij->i", gphi, gphi), 0.5)
+    step = (deficit / n2)[:, None] * gphi
+    length = np.linalg.norm(step, axis=1, keepdims=True)
+    return step * np.minimum(1.0, limit / np.maximum(length, 1e-12))
+
+
+def _primitive_node(tm: TissueModel, pose, kind: np.ndarray, prim: np.ndarray) -> np.ndarray:
+    """The skeleton node each primitive moves with: a bone's own node; for a muscle segment or
+    sheet point, the node of the bone nearest to it in ``pose``."""
+    centre = np.zeros((len(kind), 3))
+    tube, sheet = kind == KIND_TUBE, kind == KIND_SHEET
+    seg = tm.segments[prim[tube]]
+    centre[tube] = 0.5 * (pose.centre[seg[:, 0]] + pose.centre[seg[:, 1]])
+    centre[sheet] = pose.sheet_point[prim[sheet]]
+    out = np.asarray(prim).copy()
+    muscle = tube | sheet
+    best = np.full(int(muscle.sum()), np.inf)
+    pts = centre[muscle]
+    node = np.zeros(len(pts), dtype=np.int64)
+    for n in tm.bone_nodes:
+        local = (pts - pose.translations[n]) @ pose.rotations[n]
+        d, _ = tm.grids[n].sample(local)
+        better = d < best
+        best[better] = d[better]
+        node[better] = n
+    out[muscle] = node
+    return out
+
+
+def cotangent_laplacian(vertices: np.ndarray, faces: np.ndarray) -> sparse.csr_matrix:
+    """The cotangent Laplacian L (positive semi-definite, rows summing to zero) with
+    ``xᵀLx = Σ_edges w_ij·|x_i − x_j|²``, ``w_ij = (cot α + cot β)/2`` clamped at zero."""
+    n = len(vertices)
+    p = vertices[faces]
+    rows, cols, vals = [], [], []
+    for k in range(3):
+        i, j, o = faces[:, (k + 1) % 3], faces[:, (k + 2) % 3], k
+        u = p[:, (k + 1) % 3] - p[:, o]
+        v = p[:, (k + 2) % 3] - p[:, o]
+        cot = np.einsum("ij,ij->i", u, v) / np.maximum(np.linalg.norm(cross3(u, v), axis=1),
+                                                       1e-300)
+        rows += [i, j]
+        cols += [j, i]
+        vals += [0.5 * cot, 0.5 * cot]
+    w = sparse.coo_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
+                          shape=(n, n)).tocsr()
+    w.data = np.maximum(w.data, 0.0)
+    return (sparse.diags(np.asarray(w.sum(1)).ravel()) - w).tocsr()
+
+
+def vertex_areas(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """A third of the area of each vertex's faces (barycentric areas)."""
+    p = vertices[faces]
+    area = 0.5 * np.linalg.norm(cross3(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]), axis=1)
+    return np.bincount(faces.ravel(), weights=np.repeat(area / 3.0, 3), minlength=len(vertices))
+
+
+@dataclass
+class FilmResult:
+    """One frame's skin and the numbers behind it."""
+
+    vertices: np.ndarray
+    faces: np.ndarray
+    distance: np.ndarray  # (V,) signed distance to the nearest tissue (bound query)
+    energy: float
+    energy_curvature: float
+    energy_distance: float
+    initial_energy: float
+    iterations: int
+    stats: dict = field(default_factory=dict)
+
+    @property
+    def mesh(self) -> Mesh:
+        return Mesh(self.vertices, self.faces)
+
+
+class SkinModel:
+    """The skin of one body at one resolution: rest mesh, tissue primitives, binding, skinning
+    weights, Laplacian and (per pair of weights) the factorised system.
+
+    Build it once (``SkinModel.get(body, "default")`` caches it per process) and call
+    :meth:`solve` per frame.
+    """
+
+    _instances: dict = {}
+
+    @classmethod
+    def get(cls, body, res: str = "default") -> SkinModel:
+        key = (id(body), resolution(res).name)
+        if key not in cls._instances:
+            cls._instances[key] = cls(body, res)
+        return cls._instances[key]
+
+    def __init__(self, body, res: str = "default", rest: RestSkin | None = None):
+        from .rest import body_key, cache_dir, load_cached, save_cached
+
+        self.body = body
+        self.res = resolution(res)
+        self.rest = rest or rest_skin(body, self.res)
+        self.faces = self.rest.faces
+        v0 = self.rest.vertices
+        n = len(v0)
+        key = body_key(body, self.res, "binding", BINDING_VERSION, len(v0), float(v0.sum()))
+        path = cache_dir() / f"skin-binding-{self.res.name}-{key}.npz"
+        data = load_cached(path)
+        grids = None
+        if data is not None:
+            from .queries import GridSDF
+
+            grids = {int(k[5:]): GridSDF(data[f"go{k[5:]}"], float(data[f"gs{k[5:]}"]),
+                                         data[k], float(data[f"gb{k[5:]}"]))
+                     for k in data if k.startswith("grid_")}
+        self.tissue = TissueModel(body, bone_spacing=self.res.bone_spacing, grids=grids)
+        bind = body.frame(self.rest.bind_values)
+        self.bind_rotations = bind.node_rotations
+        self.bind_translations = bind.node_translations
+        if data is None:
+            weights, nodes = self._skinning_weights(v0, bind)
+            self.weight_nodes, self.weights = nodes, weights
+            self.binding = self._bind(v0)
+            arrays = {"weights": weights, "weight_nodes": nodes, "b_vertex": self.binding.vertex,
+                      "b_kind": self.binding.kind, "b_prim": self.binding.prim,
+                      "b_own": self.binding.own}
+            for k, g in self.tissue.grids.items():
+                arrays[f"grid_{k}"] = g.values
+                arrays[f"go{k}"] = g.origin
+                arrays[f"gs{k}"] = np.array(g.spacing)
+                arrays[f"gb{k}"] = np.array(g.band)
+            save_cached(path, arrays, stale=f"skin-binding-{self.res.name}-*.npz")
+        else:
+            self.weights, self.weight_nodes = data["weights"], data["weight_nodes"]
+            self.binding = Binding.from_pairs(n, data["b_vertex"], data["b_kind"],
+                                              data["b_prim"], data["b_own"])
+        # rest distance of every vertex: its thickness at the reference thickness
+        pose = self.tissue.pose(self._muscle_vertices(bind), self.bind_rotations,
+                                self.bind_translations)
+        d0, _ = self.binding.nearest(self.tissue, pose, v0)
+        from .rest import REFERENCE_THICKNESS
+
+        self.rest_distance = d0
+        self.reference_thickness = REFERENCE_THICKNESS
+        self.laplacian = cotangent_laplacian(v0, self.faces)
+        self.areas = vertex_areas(v0, self.faces)
+        self.mass = self.areas / REFERENCE_LENGTH**2
+        e = np.concatenate([self.faces[:, [0, 1]], self.faces[:, [1, 2]], self.faces[:, [2, 0]]])
+        self.adjacency = sparse.coo_matrix((np.ones(len(e)), (e[:, 0], e[:, 1])),
+                                           shape=(n, n)).tocsr()
+        self.adjacency = ((self.adjacency + self.adjacency.T) > 0).astype(float).tocsr()
+        self.order = _nested_dissection(self.adjacency, v0)
+        self.inverse_order = np.argsort(self.order)
+        self._factors: dict = {}
+        edge = np.linalg.norm(v0[self.faces[:, 0]] - v0[self.faces[:, 1]], axis=1).mean()
+        #: the least separation (m) kept between the skin over two different tissues in contact:
+        #: half a millimetre plus the sagitta of an edge on a 3 cm radius (so that straight
+        #: triangle edges of the two sheets do not cross between their vertices)
+        self.gap = 0.0005 + float(edge) ** 2 / (8 * 0.03)
+        self.closed = is_closed_oriented(self.faces)
+
+    # -- construction -----------------------------------------------------------------------
+    def _muscle_vertices(self, frame) -> np.ndarray:
+        return np.concatenate([frame.muscle_states[n].mesh.vertices
+                               for n in self.tissue.muscle_names])
+
+    def _skinning_weights(self, v0: np.ndarray, bind) -> tuple[np.ndarray, np.ndarray]:
+        """Linear-blend-skinning weights (V, 4) and nodes (V, 4): each vertex starts on the node
+        of its nearest tissue (a bone's node; for a muscle, the node of the bone nearest to that
+        part of the muscle), and the weights are diffused over the skin surface about 3 cm (not
+        through the air, so the thigh takes no weight from the hand hanging beside it); the 4
+        largest are kept."""
+        tm = self.tissue
+        pose = tm.pose(self._muscle_vertices(bind), bind.node_rotations, bind.node_translations)
+        pv, pk, pp = candidate_pairs(tm, pose, v0, reach=0.03)
+        d, _ = tm.pairs(pose, v0[pv], pk, pp)
+        node = _primitive_node(tm, pose, pk, pp)
+        order = np.lexsort((d, pv))
+        first = order[np.concatenate([[True], pv[order][1:] != pv[order][:-1]])]
+        start = np.zeros(len(v0), dtype=np.int64)
+        start[pv[first]] = node[first]
+        w = np.zeros((len(v0), len(tm.nodes)))
+        w[np.arange(len(v0)), start] = 1.0
+        edge = np.mean(np.linalg.norm(v0[self.rest.faces[:, 0]] - v0[self.rest.faces[:, 1]],
+                                      axis=1))
+        steps = int(np.clip((0.03 / edge) ** 2, 2, 60))
+        e = np.concatenate([self.rest.faces[:, [0, 1]], self.rest.faces[:, [1, 2]],
+                            self.rest.faces[:, [2, 0]]])
+        adj = sparse.coo_matrix((np.ones(len(e)), (e[:, 0], e[:, 1])),
+                                shape=(len(v0),) * 2).tocsr()
+        adj = ((adj + adj.T) > 0).astype(float)
+        deg = np.asarray(adj.sum(1)).ravel()
+        for _ in range(steps):
+            w = 0.5 * w + 0.5 * (adj @ w) / deg[:, None]
+        nodes = np.argsort(-w, axis=1)[:, :4]
+        top = np.take_along_axis(w, nodes, 1)
+        top /= top.sum(1, keepdims=True)
+        return top, nodes
+
+    def _lbs(self, rotations: np.ndarray, translations: np.ndarray,
+             base: np.ndarray | None = None, from_rot=None, from_trans=None) -> np.ndarray:
+        """Linear blend skinning of ``base`` (default the rest skin) from the pose
+        (``from_rot``, ``from_trans``; default the bind pose) to (rotations, translations)."""
+        base = self.rest.vertices if base is None else base
+        fr = self.bind_rotations if from_rot is None else from_rot
+        ft = self.bind_translations if from_trans is None else from_trans
+        rel_r = rotations @ np.transpose(fr, (0, 2, 1))  # (N, 3, 3)
+        rel_t = translations - np.einsum("nij,nj->ni", rel_r, ft)
+        out = np.zeros_like(base)
+        for k in range(self.weights.shape[1]):
+            nk = self.weight_nodes[:, k]
+            moved = np.einsum("vij,vj->vi", rel_r[nk], base) + rel_t[nk]
+            out += self.weights[:, k: k + 1] * moved
+        return out
+
+    def _bind(self, v0: np.ndarray) -> Binding:
+        """Pairs (vertex, primitive) that can be the nearest tissue of a vertex: those within
+        :data:`BIND_MARGIN` of the nearest one in any of :data:`BINDING_POSES`, and, for tissue
+        the vertex does not lie over in the bind pose, any within :data:`BIND_REACH`.
+
+        A vertex's *own* tissue is the muscles and bone nodes it is bound to in the bind pose
+        (the first binding pose), and its nearest bone node; the rest is *foreign*."""
+        body, tm = self.body, self.tissue
+        sk = body.skeleton
+        vs, ks, ps = [], [], []
+        own_keys = None
+        for spec in BINDING_POSES:
+            values = self.rest.bind_values.copy()
+            for ch, val in spec.items():
+                values[sk.channel_index[ch]] = val
+            fr = body.frame(values)
+            pose = tm.pose(self._muscle_vertices(fr), fr.node_rotations, fr.node_translations)
+            x = self._lbs(fr.node_rotations, fr.node_translations)
+            pv, pk, pp = candidate_pairs(tm, pose, x, reach=0.04)
+            d, _ = tm.pairs(pose, x[pv], pk, pp)
+            dmin = np.full(len(x), np.inf)
+            np.minimum.at(dmin, pv, d)
+            keep = (d < dmin[pv] + BIND_MARGIN) | ((pk == KIND_BONE) & (d < dmin[pv] + 0.03))
+            key = pv.astype(np.int64) * 4096 + tm.entity(pk, pp)
+            if own_keys is None:
+                nearest_bone = np.arange(len(v0)) * 4096 + self.weight_nodes[:, 0]
+                own_keys = np.union1d(key[keep], nearest_bone)
+            else:
+                keep |= (d < BIND_REACH) & ~np.isin(key, own_keys)
+            vs.append(pv[keep])
+            ks.append(pk[keep])
+            ps.append(pp[keep])
+        # every vertex keeps at least its nearest bone node
+        for node in tm.bone_nodes:
+            vs.append(np.flatnonzero(self.weight_nodes[:, 0] == node))
+            ks.append(np.full(len(vs[-1]), KIND_BONE))
+            ps.append(np.full(len(vs[-1]), node))
+        vertex, kind, prim = np.concatenate(vs), np.concatenate(ks), np.concatenate(ps)
+        own = np.isin(vertex.astype(np.int64) * 4096 + tm.entity(kind, prim), own_keys)
+        return Binding.from_pairs(len(v0), vertex, kind, prim, own)
+
+    # -- the film ---------------------------------------------------------------------------
+    def factor(self, eps1: float, eps2: float):
+        """The factorised system matrix ε1·L + ε2·W (cached per pair of weights)."""
+        key = (float(eps1), float(eps2))
+        if key not in self._factors:
+            k = (eps1 * self.laplacian + eps2 * sparse.diags(self.mass)).tocsr()
+            o = self.order
+            k = k[o][:, o].tocsc()
+            lu = sla.splu(k, permc_spec="NATURAL", options={"SymmetricMode": True})
+            self._factors[key] = lu
+        return self._factors[key]
+
+    def thickness(self, thickness: float) -> np.ndarray:
+        """Per-vertex soft-tissue thickness h_i for the motion's ``body.skin.thickness`` t: the
+        vertex's distance to the tissue in the bind pose (which the rest skin was built with at
+        t0 = :data:`~.rest.REFERENCE_THICKNESS` times the regional factor f, plus whatever the
+        closings and fillers added), changed by (t − t0)·f."""
+        return self.rest_distance + (thickness - self.reference_thickness) * self.rest.factor
+
+    def energy(self, x: np.ndarray, d: np.ndarray, h: np.ndarray, eps1: float,
+               eps2: float) -> tuple[float, float, float]:
+        """(E, E_curv, E_dist) of positions x with distances d and thicknesses h."""
+        e_curv = float(np.einsum("ij,ij->", x, self.laplacian @ x))
+        e_dist = float(np.sum(self.mass * (d - h) ** 2))
+        return eps1 * e_curv + eps2 * e_dist, e_curv, e_dist
+
+    def _phi(self, d_own: np.ndarray, d_foreign: np.ndarray, h: np.ndarray) -> np.ndarray:
+        """Signed distance (about twice it) from the contact surface between the vertex's own
+        tissue and a foreign one, positive on the vertex's own side. Where the two tissues are
+        far apart it is the bisector between their offset surfaces (own tissue + h, foreign
+        tissue + :data:`FOREIGN_THICKNESS`), so a thick layer (a belly) is not pushed in by a
+        limb beside it; as the tissues close in it becomes the bisector between the tissues, so
+        two skins pressed together share the gap between them."""
+        h_f = FOREIGN_THICKNESS
+        h_o = np.maximum(h, 0.0)
+        s = np.clip((d_foreign + d_own) / np.maximum(h_f + h_o, 1e-6), 0.0, 1.0)
+        return d_foreign - d_own - (h_f - h_o) * s
+
+    def _targets(self, x: np.ndarray, q, h: np.ndarray) -> np.ndarray:
+        """Target points p for the solve: each vertex's closest point on its own tissue's offset
+        surface (distance h), moved onto its own side of the bisector between its own and any
+        foreign tissue (linearised at x)."""
+        do, go, df, gf = q
+        p = x - (do - h)[:, None] * go
+        gphi = gf - go
+        phi = self._phi(do, df, h) + np.einsum("ij,ij->i", gphi, p - x)
+        need = _facing(go, gf, df) & (phi < self.gap)
+        if need.any():
+            p[need] += _contact_step(self.gap - phi[need], gphi[need])
+        return p
+
+    def _constrain(self, x: np.ndarray, pose, h: np.ndarray, q, rounds: int = 3):
+        """Hard one-sided constraints after a solve: every vertex on its own side of the
+        bisector between own and foreign tissue (by :attr:`gap`), and no nearer to any tissue
+        than its floor (half its thickness, 0.5-3 mm). A vertex held by both slides along the
+        bisector, out of the crease. ``q`` is the query at x; only the vertices that move are
+        queried again. Returns x and the final query."""
+        free_floor = np.minimum(np.clip(FLOOR_FRACTION * h, 0.0005, 0.003), h)
+        for _ in range(rounds):
+            do, go, df, gf = q
+            gphi = gf - go
+            phi = self._phi(do, df, h)
+            pressed = _facing(go, gf, df) & (phi < 2.0 * self.gap)
+            contact = pressed & (phi < self.gap)
+            floor = np.where(pressed, CONTACT_FLOOR, free_floor)
+            dn = np.minimum(do, df)
+            low = dn < floor
+            moved = contact | low
+            if not moved.any():
+                break
+            x = x.copy()
+            if contact.any():
+                x[contact] += _contact_step(self.gap - phi[contact], gphi[contact])
+            both = low & contact
+            free = low & ~contact
+            if free.any():
+                gn = np.where((df < do)[:, None], gf, go)
+                x[free] += (floor - dn)[free, None] * gn[free]
+            if both.any():
+                t = go[both] + gf[both]
+                u = gphi[both] / np.maximum(np.linalg.norm(gphi[both], axis=1, keepdims=True),
+                                            1e-9)
+                t -= np.einsum("ij,ij->i", t, u)[:, None] * u
+                t /= np.maximum(np.linalg.norm(t, axis=1, keepdims=True), 1e-9)
+                x[both] += (floor - dn)[both, None] * t
+            new = self.binding.split(self.tissue, pose, x, mask=moved)
+            q = tuple(np.where(moved[:, None], n, o) if o.ndim == 2 else np.where(moved, n, o)
+                      for n, o in zip(new, q))
+        return x, q
+
+    def _iterate(self, x: np.ndarray, pose, h: np.ndarray, eps1: float, eps2: float,
+                 iterations: int, q=None):
+        """``iterations`` rounds of closest points -> solve, then the hard constraints; returns
+        the positions and the final query (d_own, g_own, d_foreign, g_foreign)."""
+        lu = self.factor(eps1, eps2)
+        o, io = self.order, self.inverse_order
+        q = q if q is not None else self.binding.split(self.tissue, pose, x)
+        for _ in range(iterations):
+            p = self._targets(x, q, h)
+            rhs = (eps2 * self.mass)[:, None] * p
+            x = lu.solve(rhs[o])[io]
+            q = self.binding.split(self.tissue, pose, x)
+        return self._constrain(x, pose, h, q)
+
+    def continuation_steps(self, rotations: np.ndarray) -> int:
+        """How many continuation steps a pose needs: one per 35° of the largest rotation of a
+        node relative to its parent away from the bind pose."""
+        sk = self.body.skeleton
+        rel = []
+        for i, nd in enumerate(sk.nodes):
+            if nd.parent < 0:
+                continue
+            a = rotations[nd.parent].T @ rotations[i]
+            b = self.bind_rotations[nd.parent].T @ self.bind_rotations[i]
+            c = np.clip((np.trace(a @ b.T) - 1) / 2, -1, 1)
+            rel.append(np.degrees(np.arccos(c)))
+        return max(1, int(np.ceil(max(rel) / 35.0)))
+
+    def solve(self, frame, eps1: float = 1.0, eps2: float = 10.0, thickness: float = 0.006,
+              values: np.ndarray | None = None, continuation: bool = False) -> FilmResult:
+        """The skin for one frame (a :class:`muscletrace.frame.Frame` with muscles). ``values``
+        are the frame's channel values (default ``frame.channel_values``), needed only when the
+        pose is far enough from the bind pose to be reached by continuation."""
+        if values is None:
+            values = getattr(frame, "channel_values", None)
+        h = self.thickness(thickness)
+        rot, trans = frame.node_rotations, frame.node_translations
+        pose = self.tissue.pose(self._muscle_vertices(frame), rot, trans)
+        x0 = self._lbs(rot, trans)
+        q = self.binding.split(self.tissue, pose, x0)
+        e0 = self.energy(x0, np.minimum(q[0], q[2]), h, eps1, eps2)[0]
+        steps = self.continuation_steps(rot) if continuation and values is not None else 1
+        iterations = 0
+        x = x0
+        if steps > 1:
+            x = self._continue(frame, np.asarray(values, float), steps, h, eps1, eps2)
+            iterations += (steps - 1) * ITERATIONS
+            q = None
+        x, q = self._iterate(x, pose, h, eps1, eps2, ITERATIONS, q)
+        d = np.minimum(q[0], q[2])
+        iterations += ITERATIONS
+        e, ec, ed = self.energy(x, d, h, eps1, eps2)
+        return FilmResult(x, self.faces, d, e, ec, ed, e0, iterations)
+
+    def _continue(self, frame, target: np.ndarray, steps: int, h, eps1, eps2) -> np.ndarray:
+        """Reach the frame's pose from the bind pose in ``steps`` steps: interpolate the channel
+        values, carry the last solution by the bones' incremental motion, re-solve."""
+        body = self.body
+        x = self.rest.vertices
+        prev_r, prev_t = self.bind_rotations, self.bind_translations
+        start = self.rest.bind_values
+        for s in range(1, steps):
+            values = start + (target - start) * (s / steps)
+            fr = body.frame(values)
+            rot, trans = fr.node_rotations, fr.node_translations
+            x = self._lbs(rot, trans, base=x, from_rot=prev_r, from_trans=prev_t)
+            pose = self.tissue.pose(self._muscle_vertices(fr), rot, trans)
+            x, _ = self._iterate(x, pose, h, eps1, eps2, ITERATIONS)
+            prev_r, prev_t = rot, trans
+        return self._lbs(frame.node_rotations, frame.node_translations, base=x, from_rot=prev_r,
+                         from_trans=prev_t)
+
+
+__all__ = ["FilmResult", "ITERATIONS", "REFERENCE_LENGTH", "SkinModel", "cotangent_laplacian",
+           "vertex_areas"]
