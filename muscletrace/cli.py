@@ -18,7 +18,7 @@ from . import __version__
 from .errors import UserError
 
 #: sub-command modules, in the order ``--help`` lists them
-COMMANDS = ("validate", "inspect", "render", "sheet", "export")
+COMMANDS = ("validate", "inspect", "render", "sheet", "export", "figures")
 
 
 class _Parser(argparse.ArgumentParser):

@@ -58,9 +58,7 @@ class Body:
         pose = self.pose(np.asarray(values, dtype=float)[None])
         rot, trans = pose.rotations[0], pose.translations[0]
         joints = {j: pos.copy() for j, pos in self.skeleton.joint_positions(pose).items()}
-        bones = {name: b.mesh.transformed(rot[self.bone_nodes[name]],
-                                          trans[self.bone_nodes[name]])
-                 for name, b in self.bones.items()}
+        bones = {name: b.posed(rot, trans, self.skeleton) for name, b in self.bones.items()}
         states = self.muscle_system.evaluate(rot, trans, k) if muscles else {}
         return Frame(frame=frame, time=time, joints=joints, bones=bones, muscle_states=states,
                      node_rotations=rot, node_translations=trans)
@@ -101,4 +99,9 @@ def evaluate(motion, frame: int, body: Body | None = None, muscles: bool = True)
     body = body or Body.default()
     values = motion.channel_values(np.array([frame]))[0]
     k = {name: motion.muscle_k(name) for name in body.muscles}
-    return body.frame(values, k, frame=frame, time=motion.time(frame), muscles=muscles)
+    out = body.frame(values, k, frame=frame, time=motion.time(frame), muscles=muscles)
+    if motion.props:
+        from .props import frame_props
+
+        out.props.update(frame_props(motion, frame, body))
+    return out

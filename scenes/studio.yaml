@@ -39,7 +39,9 @@ materials:
            clearcoat: 0.3, clearcoat_gloss: 0.7}          # pearly white
   bone:   {color: [0.74, 0.67, 0.52], roughness: 0.65, specular: 0.3}      # ivory
   skin:   {color: [0.58, 0.38, 0.29], roughness: 0.5, specular: 0.35, sheen: 0.3}
-  prop:   {color: [0.12, 0.05, 0.025], roughness: 0.25, specular: 0.5, clearcoat: 0.6}  # lacquered wood
+  prop:   {color: [0.42, 0.2, 0.07], roughness: 0.35, specular: 0.5, clearcoat: 0.9,
+           clearcoat_gloss: 0.85}                          # lacquered honey-coloured oak (nunchaku)
+  prop_metal: {color: [0.62, 0.62, 0.64], metallic: 1.0, roughness: 0.25}   # steel chain
 
 looks:
   xray:

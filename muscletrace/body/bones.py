@@ -22,9 +22,12 @@ Part kinds (see the comments at the top of ``bones.yaml`` for every key):
     A vertebra from a few measures (body, vertebral foramen, spinous and transverse processes).
 ``digit``
     A ray of a hand or foot (metacarpal/metatarsal and phalanges) from segment lengths and joint
-    flexion angles.
+    flexion angles. Its bones may ride on their own skeleton nodes (``nodes``): the fingers, which
+    the ``grip`` DOF of the wrist curls.
 
-Bones are rigid per node, so the meshes are built once and cached.
+Meshes are built once and cached. Most bones are rigid on their node; an *articulated* bone (the
+hand) is the union of rigid segments, each on its own node (carpals and metacarpals on the wrist,
+every phalanx on its finger node), placed per frame by :meth:`BoneShape.posed`.
 """
 
 from __future__ import annotations
@@ -40,7 +43,7 @@ import yaml
 from ..errors import UserError
 from ..mesh import Mesh
 from ..yamlsource import Document, KeyPath, is_finite_number, parse_yaml
-from .skeleton import euler_xyz, mirror_name, mirror_points
+from .skeleton import default_skeleton, euler_xyz, mirror_name, mirror_points
 
 __all__ = [
     "BoneShape",
@@ -60,11 +63,32 @@ DEFAULT_EDGE = 0.003
 
 @dataclass
 class BoneShape:
-    """One bone: its ``name``, the skeleton ``node`` it rides on and its bone-local ``mesh``."""
+    """One bone: its ``name``, the skeleton ``node`` it rides on and its bone-local ``mesh``.
+
+    An articulated bone also has ``segments``: the names of further nodes that parts of it ride on
+    (the phalanges of the hand), ``vertex_segment`` (N,) telling each vertex's segment (0: the
+    bone's own node, ``s`` >= 1: ``segments[s - 1]``) and ``segment_offsets`` (S, 3), each
+    segment node's pivot relative to the bone's node pivot at zero pose.
+    """
 
     name: str
     node: str
     mesh: Mesh
+    segments: tuple[str, ...] = ()
+    vertex_segment: np.ndarray | None = None
+    segment_offsets: np.ndarray | None = None
+
+    def posed(self, rotations: np.ndarray, translations: np.ndarray, skeleton) -> Mesh:
+        """The world-space mesh for one frame's node transforms (N_nodes, 3, 3) and (N_nodes, 3)
+        of ``skeleton``."""
+        node = skeleton.node_index[self.node]
+        if not self.segments:
+            return self.mesh.transformed(rotations[node], translations[node])
+        index = np.array([node] + [skeleton.node_index[s] for s in self.segments])
+        local = self.mesh.vertices - self.segment_offsets[self.vertex_segment]
+        rot = rotations[index][self.vertex_segment]
+        world = np.einsum("nij,nj->ni", rot, local) + translations[index][self.vertex_segment]
+        return Mesh(world, self.mesh.faces, dict(self.mesh.attributes))
 
 
 # ------------------------------------------------------------------------------------------------
@@ -388,6 +412,8 @@ class _Primitive:
     args: dict[str, Any]
     subtract: bool = False
     mirror: bool = False  # reflect through x = 0
+    node: str | None = None  # the skeleton node it rides on; None: the bone's node
+    pivot: np.ndarray | None = None  # where ``node``'s pivot must lie (bone-local)
 
     def mesh(self) -> Triangles:
         v, f = tube_mesh(**self.args) if self.kind == "tube" else ellipsoid_mesh(**self.args)
@@ -396,6 +422,8 @@ class _Primitive:
         return v, f
 
     def mirrored(self) -> _Primitive:
+        if self.node is not None:
+            raise ValueError("a part on its own node cannot be mirrored within its bone")
         return _Primitive(self.kind, self.args, self.subtract, not self.mirror)
 
 
@@ -472,7 +500,7 @@ _ELLIPSOID_KEYS = {"centre", "centres", "radii", "rotate", "power", "edge"}
 _VERTEBRA_KEYS = {"name", "centre", "body", "tilt", "canal", "arch", "spinous", "spinous_radius",
                   "transverse", "transverse_radius", "articular", "edge"}
 _DIGIT_KEYS = {"base", "direction", "palmar", "lengths", "flexion", "radius", "flatness", "gap",
-               "edge"}
+               "edge", "nodes"}
 
 
 def _tube(r: _Reader, spec: dict, path: KeyPath, edge: float) -> _Primitive:
@@ -581,7 +609,13 @@ def _vertebra(r: _Reader, spec: dict, path: KeyPath, edge: float
 
 
 def _digit(r: _Reader, spec: dict, path: KeyPath, edge: float) -> list[_Primitive]:
-    """Expand a ``digit`` part (metacarpal/metatarsal + phalanges) into one tube per bone."""
+    """Expand a ``digit`` part (metacarpal/metatarsal + phalanges) into one tube per bone.
+
+    ``nodes`` (optional, one entry per bone, ``null`` for the bone's own node) puts bones on
+    skeleton nodes of their own. A node's pivot must sit at the centre of the rounded head of the
+    bone before (for the first bone: the centre of its own rounded base), so the bone turns about
+    its joint like a condyle in its socket and never cuts into its neighbour.
+    """
     spec = r.mapping(spec, path, _DIGIT_KEYS, {"base", "direction", "palmar", "lengths",
                                                 "flexion", "radius"})
     base = r.array(spec["base"], path + ("base",), (3,))
@@ -594,6 +628,10 @@ def _digit(r: _Reader, spec: dict, path: KeyPath, edge: float) -> list[_Primitiv
     flat = r.number(spec.get("flatness", 0.85), path + ("flatness",), positive=True)
     gap = r.number(spec.get("gap", 0.0015), path + ("gap",))
     e = r.number(spec.get("edge", edge), path + ("edge",), positive=True)
+    nodes = spec.get("nodes", [None] * n)
+    if not isinstance(nodes, list) or len(nodes) != n or not all(
+            x is None or isinstance(x, str) for x in nodes):
+        raise r.fail(path + ("nodes",), f"expected a list of {n} node names (or null)")
     axis = np.cross(d, palmar)
     if np.linalg.norm(axis) < 1e-9:
         raise r.fail(path + ("palmar",), "must not be parallel to the direction")
@@ -602,6 +640,7 @@ def _digit(r: _Reader, spec: dict, path: KeyPath, edge: float) -> list[_Primitiv
     joint = base.copy()
     angle = 0.0
     frac = np.array([0.0, 0.2, 0.5, 0.8, 1.0])
+    head = None  # centre of the previous bone's rounded head
     for i in range(n):
         angle += np.radians(flex[i])
         di = _rodrigues(axis, angle) @ d
@@ -612,8 +651,10 @@ def _digit(r: _Reader, spec: dict, path: KeyPath, edge: float) -> list[_Primitiv
         rr = np.array([rb, 1.05 * rs, rs, 1.1 * rs, rh])
         prims.append(_Primitive("tube", dict(
             path=pts, radius=np.stack([rr, rr * flat], 1), width=axis, bend=np.zeros(5),
-            power=2.0, cap=(rb * flat, rh * flat), closed=False, edge=e)))
+            power=2.0, cap=(rb * flat, rh * flat), closed=False, edge=e), node=nodes[i],
+            pivot=None if nodes[i] is None else (p0 if head is None else head)))
         joint = joint + di * lengths[i]
+        head = p1
     return prims
 
 
@@ -652,6 +693,8 @@ def _read_bone(r: _Reader, name: str, spec: Any, path: KeyPath, edge: float) -> 
             new = _digit(r, part[kind], kp, edge)
         for p in new:
             p.subtract = op == "subtract"
+            if p.node is not None and p.subtract:
+                raise r.fail(pp + ("op",), "a part on its own node cannot subtract")
         if part.get("mirror", False):
             new = new + [p.mirrored() for p in new]
         prims += new
@@ -703,31 +746,78 @@ def _union(parts: list[Triangles]):
                                              manifold3d.OpType.Add)
 
 
-def _build_mesh(spec: BoneSpec) -> Mesh:
-    meshes = [p.mesh() for p in spec.primitives]
-    solid = _union([m for m, p in zip(meshes, spec.primitives) if not p.subtract])
-    cuts = [m for m, p in zip(meshes, spec.primitives) if p.subtract]
+def _solid(meshes: list[Triangles], prims: list[_Primitive]) -> Triangles:
+    """Union of the adding primitives minus the union of the subtracting ones."""
+    solid = _union([m for m, p in zip(meshes, prims) if not p.subtract])
+    cuts = [m for m, p in zip(meshes, prims) if p.subtract]
     if cuts:
         solid = solid - _union(cuts)
     out = solid.to_mesh64()
-    verts = np.asarray(out.vert_properties, dtype=float)[:, :3]
-    faces = np.asarray(out.tri_verts, dtype=np.int64)
-    return Mesh(verts, faces)
+    return (np.asarray(out.vert_properties, dtype=float)[:, :3],
+            np.asarray(out.tri_verts, dtype=np.int64))
 
 
-def build_bones(specs: dict[str, BoneSpec]) -> dict[str, BoneShape]:
-    """Mesh every bone spec and add the mirrored left-side bones (meshes are read-only)."""
+#: how far (m) a segment node's pivot may lie from the joint centre its bone data implies
+PIVOT_TOLERANCE = 5e-4
+
+
+def _build_shape(spec: BoneSpec, skeleton) -> BoneShape:
+    """Mesh a bone: one solid per node it rides on (the segments), concatenated."""
+    meshes = [p.mesh() for p in spec.primitives]
+    groups: dict[str | None, list[int]] = {}
+    for i, p in enumerate(spec.primitives):
+        groups.setdefault(p.node, []).append(i)
+    if list(groups) == [None]:
+        return BoneShape(spec.name, spec.node, Mesh(*_solid(meshes, spec.primitives)))
+    base = skeleton.nodes[skeleton.node_index[spec.node]].pivot
+    segments = tuple(n for n in groups if n is not None)
+    offsets = [np.zeros(3)]
+    for name in segments:
+        if name not in skeleton.node_index:
+            raise ValueError(f"bone {spec.name}: unknown skeleton node {name!r}")
+        offset = skeleton.nodes[skeleton.node_index[name]].pivot - base
+        for i in groups[name]:
+            want = spec.primitives[i].pivot
+            if want is not None and np.linalg.norm(offset - want) > PIVOT_TOLERANCE:
+                raise ValueError(f"bone {spec.name}: node {name}'s pivot lies "
+                                 f"{np.linalg.norm(offset - want) * 1e3:.1f} mm from its joint "
+                                 f"centre {np.round(want + base, 4).tolist()}")
+        offsets.append(offset)
+    verts, faces, label, count = [], [], [], 0
+    for s, key in enumerate((None, *segments)):
+        idx = groups.get(key, [])
+        if not idx:
+            continue
+        v, f = _solid([meshes[i] for i in idx], [spec.primitives[i] for i in idx])
+        verts.append(v)
+        faces.append(f + count)
+        label.append(np.full(len(v), s))
+        count += len(v)
+    return BoneShape(spec.name, spec.node, Mesh(np.concatenate(verts), np.concatenate(faces)),
+                     segments, np.concatenate(label), np.array(offsets))
+
+
+def build_bones(specs: dict[str, BoneSpec], skeleton=None) -> dict[str, BoneShape]:
+    """Mesh every bone spec and add the mirrored left-side bones (meshes are read-only).
+
+    ``skeleton`` (default: the default skeleton) places the nodes of articulated bones."""
+    skeleton = skeleton or default_skeleton()
     out: dict[str, BoneShape] = {}
     for name, spec in specs.items():
-        mesh = _build_mesh(spec)
-        out[name] = BoneShape(name, spec.node, mesh)
+        shape = _build_shape(spec, skeleton)
+        out[name] = shape
         if name.endswith("_r"):
             left = mirror_name(name)
-            out[left] = BoneShape(left, mirror_name(spec.node),
-                                  Mesh(mirror_points(mesh.vertices), mesh.faces[:, ::-1].copy()))
+            out[left] = BoneShape(
+                left, mirror_name(spec.node),
+                Mesh(mirror_points(shape.mesh.vertices), shape.mesh.faces[:, ::-1].copy()),
+                tuple(mirror_name(n) for n in shape.segments), shape.vertex_segment,
+                None if shape.segment_offsets is None else mirror_points(shape.segment_offsets))
     for shape in out.values():
-        shape.mesh.vertices.setflags(write=False)
-        shape.mesh.faces.setflags(write=False)
+        for array in (shape.mesh.vertices, shape.mesh.faces, shape.vertex_segment,
+                      shape.segment_offsets):
+            if array is not None:
+                array.setflags(write=False)
     return out
 
 

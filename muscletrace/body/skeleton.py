@@ -2,8 +2,11 @@
 
 The data lives in ``body/data/skeleton.yaml`` (right side only; the left is mirrored here). A pose is
 a flat vector of *channel* values in :attr:`Skeleton.channels` order, in the units of the motion file
-(degrees, metres for the root translation). :meth:`Skeleton.forward` turns poses into world
-transforms of every node, vectorised over frames and over all nodes of one tree depth at a time.
+(degrees, metres for the root translation, a 0..1 fraction for the wrists' ``grip``). A DOF of a
+node turns by ``scale`` degrees per unit of its channel (1 for angles), so one channel can drive
+several nodes: ``grip`` curls every phalanx of a hand. :meth:`Skeleton.forward` turns poses into
+world transforms of every node, vectorised over frames and over all nodes of one tree depth at a
+time.
 """
 
 from __future__ import annotations
@@ -43,7 +46,7 @@ class Channel:
     component: int | None  # index into a vector DOF (root translation/rotation), else None
     min: float
     max: float
-    unit: str  # "deg" or "m"
+    unit: str  # "deg", "m" or "fraction" (0..1, e.g. the grip)
 
     @property
     def name(self) -> str:
@@ -62,6 +65,7 @@ class Node:
     dof_channels: tuple[int, ...]  # channel indices, outermost rotation first
     dof_axes: np.ndarray  # (n_dofs, 3) unit axes in the node frame
     depth: int
+    dof_scales: tuple[float, ...] = ()  # degrees per channel unit (1 for angle channels)
 
 
 def _rotation_matrices(axes: np.ndarray, angles: np.ndarray) -> np.ndarray:
@@ -135,7 +139,8 @@ class Skeleton:
             self.nodes.append(Node(
                 name=spec["name"], parent=parent, pivot=np.array(spec["pivot"], dtype=float),
                 dof_channels=tuple(self.channel_index[d["channel"]] for d in dofs),
-                dof_axes=axes, depth=0 if parent < 0 else self.nodes[parent].depth + 1))
+                dof_axes=axes, depth=0 if parent < 0 else self.nodes[parent].depth + 1,
+                dof_scales=tuple(float(d.get("scale", 1.0)) for d in dofs)))
         self.node_index = {n.name: i for i, n in enumerate(self.nodes)}
         # joint name -> node whose origin is the joint centre
         self.joint_node = {j: self.node_index["pelvis" if j == "root" else j]
@@ -155,10 +160,12 @@ class Skeleton:
         self.max_dofs = max(1, max(len(nd.dof_channels) for nd in self.nodes))
         self.dof_channel = np.full((n, self.max_dofs), -1, dtype=int)
         self.dof_axis = np.tile(np.array([1.0, 0.0, 0.0]), (n, self.max_dofs, 1))
+        self.dof_scale = np.ones((n, self.max_dofs))
         for i, nd in enumerate(self.nodes):
             k = len(nd.dof_channels)
             self.dof_channel[i, :k] = nd.dof_channels
             self.dof_axis[i, :k] = nd.dof_axes
+            self.dof_scale[i, :k] = nd.dof_scales or 1.0
         depths = np.array([nd.depth for nd in self.nodes])
         self.levels = [np.flatnonzero(depths == d) for d in range(depths.max() + 1)]
         root = self.channel_index
@@ -180,7 +187,8 @@ class Skeleton:
         f = values.shape[0]
         n = len(self.nodes)
         angles = np.where(self.dof_channel >= 0,
-                          np.radians(values[:, np.clip(self.dof_channel, 0, None)]), 0.0)
+                          np.radians(values[:, np.clip(self.dof_channel, 0, None)]
+                                     * self.dof_scale), 0.0)
         per_dof = _rotation_matrices(np.broadcast_to(self.dof_axis, (f,) + self.dof_axis.shape),
                                      angles)  # (F, N, D, 3, 3)
         local = per_dof[:, :, 0]
@@ -214,7 +222,8 @@ def _mirror_node(spec: dict) -> dict:
            "pivot": mirror_points(np.array(spec["pivot"], dtype=float)).tolist()}
     out["dofs"] = [{"channel": ".".join([mirror_name(d["channel"].split(".")[0])]
                                         + d["channel"].split(".")[1:]),
-                    "axis": [d["axis"][0], -d["axis"][1], -d["axis"][2]]}
+                    "axis": [d["axis"][0], -d["axis"][1], -d["axis"][2]],
+                    "scale": d.get("scale", 1.0)}
                    for d in spec.get("dofs", [])]
     return out
 

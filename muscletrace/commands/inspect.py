@@ -8,6 +8,7 @@ import json
 import sys
 
 from ..frame import Body, Frame, evaluate
+from ..props import props_record
 from .common import (
     add_frames_argument,
     add_motion_argument,
@@ -61,7 +62,7 @@ def frame_record(frame: Frame, body: Body) -> dict:
     return {"frame": frame.frame, "time": _round(frame.time),
             "joints": {j: {"position": [_metres(c) for c in p]}
                        for j, p in frame.joints.items()},
-            "muscles": muscles}
+            "muscles": muscles, "props": props_record(frame)}
 
 
 def run(args: argparse.Namespace) -> int:

@@ -55,7 +55,7 @@ THICKNESS_RANGE = (0.0, 0.05)
 HANDS = ("left", "right")
 PROP_TYPES = ("nunchaku",)
 _NAME = re.compile(r"^[a-z0-9_-]+$")
-_UNIT_WORDS = {"deg": "degrees", "m": "metres"}
+_UNIT_WORDS = {"deg": "degrees", "m": "metres", "fraction": "(a fraction: 0 = open, 1 = closed)"}
 
 _TOP_KEYS = ("muscletrace", "name", "fps", "frames", "scene", "body", "interpolation", "keys",
              "props")

@@ -11,13 +11,16 @@ A scene (schema version 1) says how a motion is filmed; every key is optional ex
       margin: 0.06             # empty border as a fraction of the frame height
       position: [0, 1, 5]      # framing: fixed only (metres)
       look_at: [0, 1, 0]       # framing: fixed only
+      focus: [humerus_r, radius_r, ulna_r, hand_r]   # framing: motion only; frame these bones
+                               # (over the whole motion) instead of the whole body and props
     environment: {type: studio, intensity: 1.0, color: [1, 1, 1]}   # studio | constant
     lights:                    # rectangular area lights aimed at the subject's centre
       - {name: key, azimuth: -45, elevation: 35, distance: 2.6, size: [1.4, 1.0],
          intensity: 9.0, color: [1.0, 0.95, 0.88]}   # azimuth relative to the camera's
     floor: {type: cyclorama, color: [0.3, 0.3, 0.3], roughness: 0.7}    # cyclorama | plane | none
-    materials:                 # per tissue class: skin, muscle, tendon, bone, prop
+    materials:                 # per tissue class: skin, muscle, tendon, bone, prop; and prop_metal
       muscle: {color: [0.42, 0.05, 0.04], roughness: 0.4, anisotropic: 0.6, sheen: 0.3}
+      prop_metal: {color: [0.62, 0.62, 0.64], metallic: 1.0, roughness: 0.28}   # a chain
     looks:                     # per-look material overrides, e.g. a translucent skin for xray
       xray: {skin: {opacity: 0.15}}
     integrator: {max_depth: 8}
@@ -39,6 +42,8 @@ from ..yamlsource import Document, KeyPath, describe_value, is_finite_number, lo
 
 SCHEMA_VERSION = 1
 TISSUES = ("skin", "muscle", "tendon", "bone", "prop")
+#: the scene's materials: one per tissue class, and the metal of props (a nunchaku's chain)
+MATERIALS = (*TISSUES, "prop_metal")
 FRAMINGS = ("motion", "fixed")
 ENVIRONMENTS = ("studio", "constant")
 FLOORS = ("cyclorama", "plane", "none")
@@ -60,13 +65,15 @@ class Material:
     clearcoat: float = 0.0
     clearcoat_gloss: float = 0.5
     spec_tint: float = 0.0
+    metallic: float = 0.0
     opacity: float = 1.0
 
 
 #: material keys -> (lo, hi) of their range
 MATERIAL_RANGES = {"roughness": (0.0, 1.0), "specular": (0.0, 1.0), "anisotropic": (0.0, 1.0),
                    "sheen": (0.0, 1.0), "sheen_tint": (0.0, 1.0), "clearcoat": (0.0, 1.0),
-                   "clearcoat_gloss": (0.0, 1.0), "spec_tint": (0.0, 1.0), "opacity": (0.0, 1.0)}
+                   "clearcoat_gloss": (0.0, 1.0), "spec_tint": (0.0, 1.0), "metallic": (0.0, 1.0),
+                   "opacity": (0.0, 1.0)}
 MATERIAL_KEYS = ("color", *MATERIAL_RANGES)
 
 DEFAULT_MATERIALS = {
@@ -77,6 +84,7 @@ DEFAULT_MATERIALS = {
     "bone": Material((0.74, 0.67, 0.52), roughness=0.65, specular=0.3),
     "skin": Material((0.58, 0.38, 0.29), roughness=0.5, specular=0.35, sheen=0.3),
     "prop": Material((0.12, 0.05, 0.025), roughness=0.25, specular=0.5, clearcoat=0.6),
+    "prop_metal": Material((0.62, 0.62, 0.64), roughness=0.28, specular=0.5, metallic=1.0),
 }
 
 
@@ -89,6 +97,7 @@ class Camera:
     margin: float = 0.06
     position: tuple[float, float, float] | None = None
     look_at: tuple[float, float, float] | None = None
+    focus: tuple[str, ...] = ()  # bones to frame (framing: motion); empty: body and props
 
 
 @dataclass(frozen=True)
@@ -227,7 +236,7 @@ class _Checker:
     def camera(self, value: Any) -> Camera:
         p = ("camera",)
         d = self.mapping(p, value, ("framing", "azimuth", "elevation", "fov", "margin", "position",
-                                    "look_at"))
+                                    "look_at", "focus"))
         framing = self.choice(p + ("framing",), d.get("framing", "motion"), FRAMINGS)
         position = look_at = None
         if framing == "fixed":
@@ -241,12 +250,22 @@ class _Checker:
         elif "position" in d or "look_at" in d:
             key = "position" if "position" in d else "look_at"
             raise self.error(p + (key,), "only allowed with framing: fixed")
+        focus: tuple[str, ...] = ()
+        if "focus" in d:
+            if framing != "motion":
+                raise self.error(p + ("focus",), "only allowed with framing: motion")
+            value = d["focus"]
+            if not isinstance(value, list) or not value or not all(
+                    isinstance(x, str) for x in value):
+                raise self.error(p + ("focus",), f"must be a list of bone names, not "
+                                                 f"{describe_value(value)}")
+            focus = tuple(value)
         return Camera(framing=framing,
                       azimuth=self.number(p + ("azimuth",), d.get("azimuth", 30.0), -360, 360),
                       elevation=self.number(p + ("elevation",), d.get("elevation", 8.0), -80, 80),
                       fov=self.number(p + ("fov",), d.get("fov", 30.0), 1, 120),
                       margin=self.number(p + ("margin",), d.get("margin", 0.06), 0, 0.45),
-                      position=position, look_at=look_at)
+                      position=position, look_at=look_at, focus=focus)
 
     def environment(self, value: Any) -> Environment:
         p = ("environment",)
@@ -304,7 +323,7 @@ class _Checker:
         return out
 
     def materials(self, value: Any) -> dict[str, Material]:
-        d = self.mapping(("materials",), value, TISSUES)
+        d = self.mapping(("materials",), value, MATERIALS)
         out = dict(DEFAULT_MATERIALS)
         for tissue, spec in d.items():
             out[tissue] = replace(DEFAULT_MATERIALS[tissue],
@@ -315,7 +334,7 @@ class _Checker:
         d = self.mapping(("looks",), value, self.looks)
         out: dict[str, dict[str, dict[str, Any]]] = {}
         for look, tissues in d.items():
-            t = self.mapping(("looks", look), tissues, TISSUES)
+            t = self.mapping(("looks", look), tissues, MATERIALS)
             out[look] = {tissue: self.material_fields(("looks", look, tissue), spec)
                          for tissue, spec in t.items()}
         return out

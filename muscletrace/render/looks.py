@@ -51,11 +51,17 @@ LOOKS: dict[str, Look] = {
 @dataclass(frozen=True)
 class Item:
     """One renderable mesh of a frame: a unique ``name`` (the object name in ``id.I``), its tissue
-    class and the mesh (world space; topology fixed over the sequence)."""
+    class, the mesh (world space; topology fixed over the sequence) and, where it differs from the
+    tissue's, the name of its material in the scene (a prop's chain: ``prop_metal``)."""
 
     name: str
     tissue: str
     mesh: Mesh
+    material: str | None = None
+
+    @property
+    def material_name(self) -> str:
+        return self.material or self.tissue
 
 
 def get_look(name: str) -> Look:
@@ -72,7 +78,8 @@ def frame_items(frame: Any) -> list[Item]:
 
     Reads ``frame.skin`` (a mesh or None), ``frame.muscles``, ``frame.tendons`` (if the frame has
     separate tendon meshes), ``frame.bones`` and ``frame.props`` (name -> mesh; entries that are not
-    meshes are ignored). Names must be unique across classes.
+    meshes are ignored; a prop mesh's ``material`` attribute, if any, names its scene material).
+    Names must be unique across classes.
     """
     groups: list[tuple[str, dict[str, Mesh]]] = [
         ("skin", {"skin": frame.skin} if getattr(frame, "skin", None) is not None else {}),
@@ -88,7 +95,8 @@ def frame_items(frame: Any) -> list[Item]:
             if name in seen:
                 raise ValueError(f"two meshes are called {name!r}")
             seen.add(name)
-            items.append(Item(name, tissue, mesh))
+            material = getattr(mesh, "material", None) if tissue == "prop" else None
+            items.append(Item(name, tissue, mesh, material if material != tissue else None))
     return items
 
 

@@ -34,7 +34,7 @@ def principled(m: Material) -> dict:
             "base_color": {"type": "rgb", "value": list(m.color)},
             "roughness": m.roughness, "specular": m.specular, "anisotropic": m.anisotropic,
             "sheen": m.sheen, "sheen_tint": m.sheen_tint, "clearcoat": m.clearcoat,
-            "clearcoat_gloss": m.clearcoat_gloss, "spec_tint": m.spec_tint, "metallic": 0.0}
+            "clearcoat_gloss": m.clearcoat_gloss, "spec_tint": m.spec_tint, "metallic": m.metallic}
 
 
 def _with_opacity(bsdf: dict, opacity: float) -> dict:
@@ -44,7 +44,8 @@ def _with_opacity(bsdf: dict, opacity: float) -> dict:
 
 
 def tissue_bsdf(config: SceneConfig, look: Look, tissue: str) -> dict:
-    """The BSDF dictionary of ``tissue`` (``muscle`` blends in ``tendon`` by vertex attribute)."""
+    """The BSDF dictionary of ``tissue`` or of another scene material such as ``prop_metal``
+    (``muscle`` blends in ``tendon`` by vertex attribute)."""
     m = resolve(config, look, tissue)
     if tissue == "muscle":
         t = resolve(config, look, "tendon")

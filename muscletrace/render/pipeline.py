@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 
 from .. import __version__
+from ..errors import UserError
 from ..output.exr import FrameHeader, write_exr
 from ..output.preview import to_srgb8, write_png
 from ..output.sequence import PlannedFrame
@@ -68,6 +69,22 @@ def stage_of(motion: Any, body: Any, evaluate) -> Stage:
     return Stage(np.min(los, axis=0) - TISSUE_PAD, np.max(his, axis=0) + TISSUE_PAD, floor)
 
 
+def focus_box(motion: Any, body: Any, evaluate, names: tuple[str, ...]
+              ) -> tuple[np.ndarray, np.ndarray]:
+    """The box the named meshes (bones or props) sweep over the motion, padded like the stage."""
+    frames = np.asarray(motion.frames)
+    if len(frames) > STAGE_SAMPLES:
+        frames = frames[np.linspace(0, len(frames) - 1, STAGE_SAMPLES).round().astype(int)]
+    los, his = [], []
+    for f in frames:
+        items = [i for i in frame_items(evaluate(motion, int(f), body=body, muscles=False))
+                 if i.name in names]
+        lo, hi = bounds(items)
+        los.append(lo)
+        his.append(hi)
+    return np.min(los, axis=0) - TISSUE_PAD, np.max(his, axis=0) + TISSUE_PAD
+
+
 class RenderJob:
     """Renders frames of ``motion`` into files; build with :meth:`prepare`, then call
     :meth:`render_frame` per planned frame (the session starts on the first)."""
@@ -90,7 +107,14 @@ class RenderJob:
     def check(self, frame: int) -> None:
         """Evaluate ``frame`` and check the look can show it (:class:`UserError` otherwise), before
         any rendering. The geometry is kept for the first rendered frame."""
-        items = select(self.look, frame_items(self.evaluate(self.motion, frame, body=self.body)))
+        every = frame_items(self.evaluate(self.motion, frame, body=self.body))
+        unknown = sorted(set(self.config.camera.focus) - {i.name for i in every
+                                                           if i.tissue in ("bone", "prop")})
+        if unknown:
+            raise UserError(f"unknown bone or prop {unknown[0]!r} to frame",
+                            file=str(self.config.path) if self.config.path else None,
+                            key="camera.focus")
+        items = select(self.look, every)
         for item in items:
             if item.name == FLOOR_ID or item.name.startswith(LIGHT_PREFIX) or "," in item.name:
                 raise ValueError(f"mesh name {item.name!r} is reserved or invalid")
@@ -106,8 +130,10 @@ class RenderJob:
             self.camera = PinholeCamera(np.array(cam.position), np.array(cam.look_at), cam.fov,
                                         o.width, o.height)
         else:
-            self.camera = frame_body(stage.lo, stage.hi, o.width, o.height, cam.azimuth,
-                                     cam.elevation, cam.fov, cam.margin)
+            lo, hi = (focus_box(self.motion, self.body, self.evaluate, cam.focus) if cam.focus
+                      else (stage.lo, stage.hi))
+            self.camera = frame_body(lo, hi, o.width, o.height, cam.azimuth, cam.elevation,
+                                     cam.fov, cam.margin)
         if self._first is None:
             self.check(int(self.motion.frames[0]))
         _, items = self._first

@@ -141,8 +141,8 @@ def build_scene(config: SceneConfig, look: Look, items: list[Item], camera: Pinh
     import mitsuba as mi
 
     texcoords = texcoords or {}
-    bsdfs = {tissue: mi.load_dict(tissue_bsdf(config, look, tissue))
-             for tissue in sorted({item.tissue for item in items})}
+    bsdfs = {name: mi.load_dict(tissue_bsdf(config, look, name))
+             for name in sorted({item.material_name for item in items})}
     scene: dict = {"type": "scene",
                    "integrator": {"type": "path", "max_depth": max_depth or config.max_depth,
                                   "hide_emitters": True},
@@ -150,7 +150,7 @@ def build_scene(config: SceneConfig, look: Look, items: list[Item], camera: Pinh
     meshes = {}
     for item in items:
         attrs = {TENDON_ATTRIBUTE: tendon_weights(item)} if item.tissue == "muscle" else None
-        meshes[item.name] = make_mesh(mi, item.name, item.mesh, bsdfs[item.tissue],
+        meshes[item.name] = make_mesh(mi, item.name, item.mesh, bsdfs[item.material_name],
                                       normals=item.mesh.normals,
                                       texcoords=texcoords.get(item.name), attributes=attrs)
         scene[item.name] = meshes[item.name]

@@ -27,7 +27,10 @@
 #   digit:     a ray of the hand or foot: `base` point, `direction`, `palmar` (the side it curls
 #              toward), `lengths` of the bones from proximal to distal, `flexion` (deg, at the
 #              proximal end of each bone, relative to the bone before), `radius` [base, shaft,
-#              head] per bone, `flatness` (palmar-dorsal / side-to-side), `gap` between bones.
+#              head] per bone, `flatness` (palmar-dorsal / side-to-side), `gap` between bones,
+#              `nodes`: optional skeleton node per bone (null: the bone's node), so the fingers
+#              curl with the wrist's `grip`; each node's pivot must sit at the centre of the
+#              rounded head of the bone before (the first bone's: its own rounded base).
 # Any part may set `edge` (target edge length, m); `resolution.edge` is the default.
 #
 # `landmarks` are named points on (or within a few mm of) the bone surface, in the same bone-local
@@ -1207,6 +1210,7 @@ bones:
           flexion: [0, 18, 28, 12]
           radius: [[0.0065, 0.0043, 0.006], [0.0056, 0.004, 0.0047], [0.0046, 0.0034, 0.0038], [0.0039, 0.0025, 0.003]]
           flatness: 0.82
+          nodes: [null, index_proximal_r, index_middle_r, index_distal_r]
       - name: middle
         digit:
           base: [-0.0005, -0.0355, -0.0005]
@@ -1216,6 +1220,7 @@ bones:
           flexion: [0, 22, 34, 14]
           radius: [[0.0065, 0.0043, 0.006], [0.0056, 0.004, 0.0047], [0.0046, 0.0034, 0.0038], [0.0039, 0.0025, 0.003]]
           flatness: 0.82
+          nodes: [null, middle_proximal_r, middle_middle_r, middle_distal_r]
       - name: ring
         digit:
           base: [0, -0.0335, -0.0118]
@@ -1225,6 +1230,7 @@ bones:
           flexion: [0, 27, 40, 16]
           radius: [[0.0062, 0.004, 0.0057], [0.0053, 0.0038, 0.0045], [0.0044, 0.0032, 0.0036], [0.0037, 0.0023, 0.0029]]
           flatness: 0.82
+          nodes: [null, ring_proximal_r, ring_middle_r, ring_distal_r]
       - name: little
         digit:
           base: [0.0015, -0.0305, -0.0215]
@@ -1234,6 +1240,7 @@ bones:
           flexion: [0, 32, 44, 16]
           radius: [[0.0055, 0.0036, 0.0051], [0.0048, 0.0034, 0.004], [0.0039, 0.0029, 0.0032], [0.0033, 0.0021, 0.0026]]
           flatness: 0.82
+          nodes: [null, little_proximal_r, little_middle_r, little_distal_r]
       - name: thumb
         digit:
           base: [0.0065, -0.0275, 0.0245]
@@ -1243,6 +1250,7 @@ bones:
           flexion: [0, 12, 18]
           radius: [[0.0066, 0.0042, 0.0058], [0.0056, 0.0038, 0.0045], [0.0044, 0.0028, 0.0032]]
           flatness: 0.82
+          nodes: [null, thumb_proximal_r, thumb_distal_r]
     landmarks:
       palm_base: [0.0056, -0.0295, -0.0004]
       dorsum_base: [-0.0049, -0.0389, 0.0001]

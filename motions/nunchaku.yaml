@@ -1,0 +1,907 @@
+# The paper's Fig. 10: a nunchaku swing, k = 1.5, 24 fps, frames 1-128 (5.3 s). The right hand
+# holds stick A (the fist closed round it, grip 1); stick B and the chain are simulated
+# (muscletrace/props/nunchaku.py), so only the body is keyed here. From a right-lead stance with the
+# free fist chambered at the left hip:
+#   1-14    ready, the nunchaku hanging from the right fist, then a wind-up to the high right;
+#   16-80   figure-eight passes in front of the body: the fist runs a lying figure eight (two
+#           lobes, 16 frames per figure eight), the held stick pointing out along its path, so the
+#           free stick whips round in diagonal loops left and right of the body; the trunk turns
+#           with every pass and the weight shifts from foot to foot;
+#   80-102  an over-the-shoulder swing: the fist rises past the right shoulder and the free stick
+#           flies over it and falls down the back;
+#   102-128 it comes to rest there, the chain over the shoulder, the held stick up beside the head.
+# The keys were solved with the feet planted (the legs take the weight shift) and the right arm
+# reaching its fist targets; every 2 frames during the swings.
+muscletrace: 1
+name: nunchaku
+fps: 24
+frames: 1-128
+interpolation: smooth
+body:
+  model: default
+  k: 1.5
+keys:
+  - frame: 1
+    pose:
+      root: {translation: [0.000, -0.060, 0.000], rotation: [0, 15, 0]}
+      lumbar: {flexion: 5, rotation: 0}
+      thorax: {flexion: 4, rotation: 0}
+      neck: {flexion: 4, rotation: -6}
+      head: {flexion: 6, rotation: 0}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 12.9, abduction: -4.1, rotation: 10}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 103, pronation: -14.4}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: -4.6, deviation: -35, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 23.9, abduction: 14.3, rotation: -21.1}
+      hip_l: {flexion: 12.8, abduction: 14.6, rotation: -22.1}
+      knee_r: {flexion: 37.5}
+      knee_l: {flexion: 37.5}
+      ankle_r: {dorsiflexion: 10.1, inversion: 3.7}
+      ankle_l: {dorsiflexion: 20, inversion: 8.3}
+  - frame: 10
+    pose:
+      root: {translation: [0.000, -0.060, 0.000], rotation: [0, 15, 0]}
+      lumbar: {flexion: 5, rotation: 0}
+      thorax: {flexion: 4, rotation: 0}
+      neck: {flexion: 4, rotation: -6}
+      head: {flexion: 6, rotation: 0}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 14.3, abduction: -2.1, rotation: 12.3}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 106.8, pronation: -18.7}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: -5.2, deviation: -35, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 23.9, abduction: 14.3, rotation: -21.1}
+      hip_l: {flexion: 12.8, abduction: 14.6, rotation: -22.1}
+      knee_r: {flexion: 37.5}
+      knee_l: {flexion: 37.5}
+      ankle_r: {dorsiflexion: 10.1, inversion: 3.7}
+      ankle_l: {dorsiflexion: 20, inversion: 8.3}
+  - frame: 14
+    pose:
+      root: {translation: [0.000, -0.060, 0.000], rotation: [0, 11.8, 0]}
+      lumbar: {flexion: 5, rotation: -2.8}
+      thorax: {flexion: 4, rotation: -2}
+      neck: {flexion: 4, rotation: -1.2}
+      head: {flexion: 6, rotation: 3.2}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 41.4, abduction: 25.3, rotation: 3.4}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 109.2, pronation: -45.8}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: -15.6, deviation: -35, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 24.8, abduction: 12.9, rotation: -18.1}
+      hip_l: {flexion: 11.5, abduction: 15.3, rotation: -25.4}
+      knee_r: {flexion: 37.3}
+      knee_l: {flexion: 37.3}
+      ankle_r: {dorsiflexion: 9.7, inversion: 3.6}
+      ankle_l: {dorsiflexion: 20.2, inversion: 8.5}
+  - frame: 16
+    pose:
+      root: {translation: [0.029, -0.060, -0.008], rotation: [0, 9.4, 0]}
+      lumbar: {flexion: 5, rotation: -4.9}
+      thorax: {flexion: 4, rotation: -3.5}
+      neck: {flexion: 4, rotation: 2.4}
+      head: {flexion: 6, rotation: 5.6}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 54.5, abduction: -19.8, rotation: -44.1}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 99.1, pronation: -90}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: -46.1, deviation: -35, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 25, abduction: 13.6, rotation: -15}
+      hip_l: {flexion: 11.2, abduction: 13.9, rotation: -28.3}
+      knee_r: {flexion: 35.3}
+      knee_l: {flexion: 38.4}
+      ankle_r: {dorsiflexion: 7.5, inversion: 5.5}
+      ankle_l: {dorsiflexion: 21.9, inversion: 6.6}
+  - frame: 18
+    pose:
+      root: {translation: [0.020, -0.060, -0.005], rotation: [0, 11, 0]}
+      lumbar: {flexion: 5, rotation: -3.5}
+      thorax: {flexion: 4, rotation: -2.5}
+      neck: {flexion: 4, rotation: -0.1}
+      head: {flexion: 6, rotation: 4}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 61.7, abduction: 40, rotation: 90}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 83.4, pronation: -90}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: -16.8, deviation: -35, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 24.7, abduction: 13.8, rotation: -16.8}
+      hip_l: {flexion: 11.6, abduction: 14.2, rotation: -26.5}
+      knee_r: {flexion: 36.1}
+      knee_l: {flexion: 38.2}
+      ankle_r: {dorsiflexion: 8.4, inversion: 5}
+      ankle_l: {dorsiflexion: 21.4, inversion: 7.2}
+  - frame: 20
+    pose:
+      root: {translation: [0.000, -0.060, -0.000], rotation: [0, 15, 0]}
+      lumbar: {flexion: 5, rotation: 0}
+      thorax: {flexion: 4, rotation: 0}
+      neck: {flexion: 4, rotation: -6}
+      head: {flexion: 6, rotation: 0}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 68.1, abduction: 28.1, rotation: 74.9}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 98.2, pronation: -89}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: -29.7, deviation: -18.7, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 23.9, abduction: 14.3, rotation: -21.1}
+      hip_l: {flexion: 12.8, abduction: 14.6, rotation: -22.1}
+      knee_r: {flexion: 37.5}
+      knee_l: {flexion: 37.5}
+      ankle_r: {dorsiflexion: 10.1, inversion: 3.7}
+      ankle_l: {dorsiflexion: 20, inversion: 8.3}
+  - frame: 22
+    pose:
+      root: {translation: [-0.020, -0.060, 0.005], rotation: [0, 19, 0]}
+      lumbar: {flexion: 5, rotation: 3.5}
+      thorax: {flexion: 4, rotation: 2.5}
+      neck: {flexion: 4, rotation: -11.9}
+      head: {flexion: 6, rotation: -4}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 94.8, abduction: 11.4, rotation: 90}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 87, pronation: -90}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: -35.2, deviation: -35, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 23, abduction: 14.7, rotation: -25.3}
+      hip_l: {flexion: 14, abduction: 14.9, rotation: -17.7}
+      knee_r: {flexion: 38.6}
+      knee_l: {flexion: 36.5}
+      ankle_r: {dorsiflexion: 11.7, inversion: 2.6}
+      ankle_l: {dorsiflexion: 18.4, inversion: 9.5}
+  - frame: 24
+    pose:
+      root: {translation: [-0.029, -0.060, 0.008], rotation: [0, 20.6, 0]}
+      lumbar: {flexion: 5, rotation: 4.9}
+      thorax: {flexion: 4, rotation: 3.5}
+      neck: {flexion: 4, rotation: -14.4}
+      head: {flexion: 6, rotation: -5.6}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 46.7, abduction: -30, rotation: 19.6}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 73.9, pronation: -90}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: -44.4, deviation: -35, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 22.5, abduction: 14.8, rotation: -27.1}
+      hip_l: {flexion: 14.4, abduction: 15.1, rotation: -15.9}
+      knee_r: {flexion: 39.1}
+      knee_l: {flexion: 35.9}
+      ankle_r: {dorsiflexion: 12.4, inversion: 2}
+      ankle_l: {dorsiflexion: 17.7, inversion: 10.1}
+  - frame: 26
+    pose:
+      root: {translation: [-0.020, -0.060, 0.005], rotation: [0, 19, 0]}
+      lumbar: {flexion: 5, rotation: 3.5}
+      thorax: {flexion: 4, rotation: 2.5}
+      neck: {flexion: 4, rotation: -11.9}
+      head: {flexion: 6, rotation: -4}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 26.9, abduction: -21.5, rotation: 26.9}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 79.1, pronation: -71.4}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: -43.9, deviation: -13.2, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 23, abduction: 14.7, rotation: -25.3}
+      hip_l: {flexion: 14, abduction: 14.9, rotation: -17.7}
+      knee_r: {flexion: 38.6}
+      knee_l: {flexion: 36.5}
+      ankle_r: {dorsiflexion: 11.7, inversion: 2.6}
+      ankle_l: {dorsiflexion: 18.4, inversion: 9.5}
+  - frame: 28
+    pose:
+      root: {translation: [-0.000, -0.060, 0.000], rotation: [0, 15, 0]}
+      lumbar: {flexion: 5, rotation: 0}
+      thorax: {flexion: 4, rotation: 0}
+      neck: {flexion: 4, rotation: -6}
+      head: {flexion: 6, rotation: 0}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 28.6, abduction: -3.6, rotation: 27.7}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 118.6, pronation: -62.8}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: -33.7, deviation: -15.9, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 23.9, abduction: 14.3, rotation: -21.1}
+      hip_l: {flexion: 12.8, abduction: 14.6, rotation: -22.1}
+      knee_r: {flexion: 37.5}
+      knee_l: {flexion: 37.5}
+      ankle_r: {dorsiflexion: 10.1, inversion: 3.7}
+      ankle_l: {dorsiflexion: 20, inversion: 8.3}
+  - frame: 30
+    pose:
+      root: {translation: [0.020, -0.060, -0.005], rotation: [0, 11, 0]}
+      lumbar: {flexion: 5, rotation: -3.5}
+      thorax: {flexion: 4, rotation: -2.5}
+      neck: {flexion: 4, rotation: -0.1}
+      head: {flexion: 6, rotation: 4}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 49.3, abduction: 5.5, rotation: -1.6}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 120.9, pronation: -77.8}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: -51.2, deviation: -24.4, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 24.7, abduction: 13.8, rotation: -16.8}
+      hip_l: {flexion: 11.6, abduction: 14.2, rotation: -26.5}
+      knee_r: {flexion: 36.1}
+      knee_l: {flexion: 38.2}
+      ankle_r: {dorsiflexion: 8.4, inversion: 5}
+      ankle_l: {dorsiflexion: 21.4, inversion: 7.2}
+  - frame: 32
+    pose:
+      root: {translation: [0.029, -0.060, -0.008], rotation: [0, 9.4, 0]}
+      lumbar: {flexion: 5, rotation: -4.9}
+      thorax: {flexion: 4, rotation: -3.5}
+      neck: {flexion: 4, rotation: 2.4}
+      head: {flexion: 6, rotation: 5.6}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 54.8, abduction: -20, rotation: -44.5}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 99.2, pronation: -90}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: -46.1, deviation: -35, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 25, abduction: 13.6, rotation: -15}
+      hip_l: {flexion: 11.2, abduction: 13.9, rotation: -28.3}
+      knee_r: {flexion: 35.3}
+      knee_l: {flexion: 38.4}
+      ankle_r: {dorsiflexion: 7.5, inversion: 5.5}
+      ankle_l: {dorsiflexion: 21.9, inversion: 6.6}
+  - frame: 34
+    pose:
+      root: {translation: [0.020, -0.060, -0.005], rotation: [0, 11, 0]}
+      lumbar: {flexion: 5, rotation: -3.5}
+      thorax: {flexion: 4, rotation: -2.5}
+      neck: {flexion: 4, rotation: -0.1}
+      head: {flexion: 6, rotation: 4}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 61.7, abduction: 40, rotation: 90}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 83.4, pronation: -90}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: -16.8, deviation: -35, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 24.7, abduction: 13.8, rotation: -16.8}
+      hip_l: {flexion: 11.6, abduction: 14.2, rotation: -26.5}
+      knee_r: {flexion: 36.1}
+      knee_l: {flexion: 38.2}
+      ankle_r: {dorsiflexion: 8.4, inversion: 5}
+      ankle_l: {dorsiflexion: 21.4, inversion: 7.2}
+  - frame: 36
+    pose:
+      root: {translation: [0.000, -0.060, -0.000], rotation: [0, 15, 0]}
+      lumbar: {flexion: 5, rotation: 0}
+      thorax: {flexion: 4, rotation: 0}
+      neck: {flexion: 4, rotation: -6}
+      head: {flexion: 6, rotation: 0}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 68.1, abduction: 28.1, rotation: 74.9}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 98.2, pronation: -89}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: -29.7, deviation: -18.7, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 23.9, abduction: 14.3, rotation: -21.1}
+      hip_l: {flexion: 12.8, abduction: 14.6, rotation: -22.1}
+      knee_r: {flexion: 37.5}
+      knee_l: {flexion: 37.5}
+      ankle_r: {dorsiflexion: 10.1, inversion: 3.7}
+      ankle_l: {dorsiflexion: 20, inversion: 8.3}
+  - frame: 38
+    pose:
+      root: {translation: [-0.020, -0.060, 0.005], rotation: [0, 19, 0]}
+      lumbar: {flexion: 5, rotation: 3.5}
+      thorax: {flexion: 4, rotation: 2.5}
+      neck: {flexion: 4, rotation: -11.9}
+      head: {flexion: 6, rotation: -4}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 94.8, abduction: 11.4, rotation: 90}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 87, pronation: -90}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: -35.2, deviation: -35, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 23, abduction: 14.7, rotation: -25.3}
+      hip_l: {flexion: 14, abduction: 14.9, rotation: -17.7}
+      knee_r: {flexion: 38.6}
+      knee_l: {flexion: 36.5}
+      ankle_r: {dorsiflexion: 11.7, inversion: 2.6}
+      ankle_l: {dorsiflexion: 18.4, inversion: 9.5}
+  - frame: 40
+    pose:
+      root: {translation: [-0.029, -0.060, 0.008], rotation: [0, 20.6, 0]}
+      lumbar: {flexion: 5, rotation: 4.9}
+      thorax: {flexion: 4, rotation: 3.5}
+      neck: {flexion: 4, rotation: -14.4}
+      head: {flexion: 6, rotation: -5.6}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 46.7, abduction: -30, rotation: 19.6}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 73.9, pronation: -90}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: -44.4, deviation: -35, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 22.5, abduction: 14.8, rotation: -27.1}
+      hip_l: {flexion: 14.4, abduction: 15.1, rotation: -15.9}
+      knee_r: {flexion: 39.1}
+      knee_l: {flexion: 35.9}
+      ankle_r: {dorsiflexion: 12.4, inversion: 2}
+      ankle_l: {dorsiflexion: 17.7, inversion: 10.1}
+  - frame: 42
+    pose:
+      root: {translation: [-0.020, -0.060, 0.005], rotation: [0, 19, 0]}
+      lumbar: {flexion: 5, rotation: 3.5}
+      thorax: {flexion: 4, rotation: 2.5}
+      neck: {flexion: 4, rotation: -11.9}
+      head: {flexion: 6, rotation: -4}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 26.9, abduction: -21.5, rotation: 26.9}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 79.1, pronation: -71.4}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: -43.9, deviation: -13.2, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 23, abduction: 14.7, rotation: -25.3}
+      hip_l: {flexion: 14, abduction: 14.9, rotation: -17.7}
+      knee_r: {flexion: 38.6}
+      knee_l: {flexion: 36.5}
+      ankle_r: {dorsiflexion: 11.7, inversion: 2.6}
+      ankle_l: {dorsiflexion: 18.4, inversion: 9.5}
+  - frame: 44
+    pose:
+      root: {translation: [-0.000, -0.060, 0.000], rotation: [0, 15, 0]}
+      lumbar: {flexion: 5, rotation: 0}
+      thorax: {flexion: 4, rotation: 0}
+      neck: {flexion: 4, rotation: -6}
+      head: {flexion: 6, rotation: 0}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 28.6, abduction: -3.6, rotation: 27.7}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 118.6, pronation: -62.8}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: -33.7, deviation: -15.9, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 23.9, abduction: 14.3, rotation: -21.1}
+      hip_l: {flexion: 12.8, abduction: 14.6, rotation: -22.1}
+      knee_r: {flexion: 37.5}
+      knee_l: {flexion: 37.5}
+      ankle_r: {dorsiflexion: 10.1, inversion: 3.7}
+      ankle_l: {dorsiflexion: 20, inversion: 8.3}
+  - frame: 46
+    pose:
+      root: {translation: [0.020, -0.060, -0.005], rotation: [0, 11, 0]}
+      lumbar: {flexion: 5, rotation: -3.5}
+      thorax: {flexion: 4, rotation: -2.5}
+      neck: {flexion: 4, rotation: -0.1}
+      head: {flexion: 6, rotation: 4}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 49.3, abduction: 5.5, rotation: -1.6}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 120.9, pronation: -77.8}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: -51.2, deviation: -24.4, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 24.7, abduction: 13.8, rotation: -16.8}
+      hip_l: {flexion: 11.6, abduction: 14.2, rotation: -26.5}
+      knee_r: {flexion: 36.1}
+      knee_l: {flexion: 38.2}
+      ankle_r: {dorsiflexion: 8.4, inversion: 5}
+      ankle_l: {dorsiflexion: 21.4, inversion: 7.2}
+  - frame: 48
+    pose:
+      root: {translation: [0.029, -0.060, -0.008], rotation: [0, 9.4, 0]}
+      lumbar: {flexion: 5, rotation: -4.9}
+      thorax: {flexion: 4, rotation: -3.5}
+      neck: {flexion: 4, rotation: 2.4}
+      head: {flexion: 6, rotation: 5.6}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 54.8, abduction: -20, rotation: -44.5}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 99.2, pronation: -90}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: -46.1, deviation: -35, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 25, abduction: 13.6, rotation: -15}
+      hip_l: {flexion: 11.2, abduction: 13.9, rotation: -28.3}
+      knee_r: {flexion: 35.3}
+      knee_l: {flexion: 38.4}
+      ankle_r: {dorsiflexion: 7.5, inversion: 5.5}
+      ankle_l: {dorsiflexion: 21.9, inversion: 6.6}
+  - frame: 50
+    pose:
+      root: {translation: [0.020, -0.060, -0.005], rotation: [0, 11, 0]}
+      lumbar: {flexion: 5, rotation: -3.5}
+      thorax: {flexion: 4, rotation: -2.5}
+      neck: {flexion: 4, rotation: -0.1}
+      head: {flexion: 6, rotation: 4}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 61.7, abduction: 40, rotation: 90}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 83.4, pronation: -90}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: -16.8, deviation: -35, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 24.7, abduction: 13.8, rotation: -16.8}
+      hip_l: {flexion: 11.6, abduction: 14.2, rotation: -26.5}
+      knee_r: {flexion: 36.1}
+      knee_l: {flexion: 38.2}
+      ankle_r: {dorsiflexion: 8.4, inversion: 5}
+      ankle_l: {dorsiflexion: 21.4, inversion: 7.2}
+  - frame: 52
+    pose:
+      root: {translation: [0.000, -0.060, -0.000], rotation: [0, 15, 0]}
+      lumbar: {flexion: 5, rotation: 0}
+      thorax: {flexion: 4, rotation: 0}
+      neck: {flexion: 4, rotation: -6}
+      head: {flexion: 6, rotation: 0}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 68.1, abduction: 28.1, rotation: 74.9}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 98.2, pronation: -89}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: -29.7, deviation: -18.7, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 23.9, abduction: 14.3, rotation: -21.1}
+      hip_l: {flexion: 12.8, abduction: 14.6, rotation: -22.1}
+      knee_r: {flexion: 37.5}
+      knee_l: {flexion: 37.5}
+      ankle_r: {dorsiflexion: 10.1, inversion: 3.7}
+      ankle_l: {dorsiflexion: 20, inversion: 8.3}
+  - frame: 54
+    pose:
+      root: {translation: [-0.020, -0.060, 0.005], rotation: [0, 19, 0]}
+      lumbar: {flexion: 5, rotation: 3.5}
+      thorax: {flexion: 4, rotation: 2.5}
+      neck: {flexion: 4, rotation: -11.9}
+      head: {flexion: 6, rotation: -4}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 94.8, abduction: 11.4, rotation: 90}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 87, pronation: -90}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: -35.2, deviation: -35, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 23, abduction: 14.7, rotation: -25.3}
+      hip_l: {flexion: 14, abduction: 14.9, rotation: -17.7}
+      knee_r: {flexion: 38.6}
+      knee_l: {flexion: 36.5}
+      ankle_r: {dorsiflexion: 11.7, inversion: 2.6}
+      ankle_l: {dorsiflexion: 18.4, inversion: 9.5}
+  - frame: 56
+    pose:
+      root: {translation: [-0.029, -0.060, 0.008], rotation: [0, 20.6, 0]}
+      lumbar: {flexion: 5, rotation: 4.9}
+      thorax: {flexion: 4, rotation: 3.5}
+      neck: {flexion: 4, rotation: -14.4}
+      head: {flexion: 6, rotation: -5.6}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 46.7, abduction: -30, rotation: 19.6}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 73.9, pronation: -90}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: -44.4, deviation: -35, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 22.5, abduction: 14.8, rotation: -27.1}
+      hip_l: {flexion: 14.4, abduction: 15.1, rotation: -15.9}
+      knee_r: {flexion: 39.1}
+      knee_l: {flexion: 35.9}
+      ankle_r: {dorsiflexion: 12.4, inversion: 2}
+      ankle_l: {dorsiflexion: 17.7, inversion: 10.1}
+  - frame: 58
+    pose:
+      root: {translation: [-0.020, -0.060, 0.005], rotation: [0, 19, 0]}
+      lumbar: {flexion: 5, rotation: 3.5}
+      thorax: {flexion: 4, rotation: 2.5}
+      neck: {flexion: 4, rotation: -11.9}
+      head: {flexion: 6, rotation: -4}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 26.9, abduction: -21.5, rotation: 26.9}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 79.1, pronation: -71.4}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: -43.9, deviation: -13.2, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 23, abduction: 14.7, rotation: -25.3}
+      hip_l: {flexion: 14, abduction: 14.9, rotation: -17.7}
+      knee_r: {flexion: 38.6}
+      knee_l: {flexion: 36.5}
+      ankle_r: {dorsiflexion: 11.7, inversion: 2.6}
+      ankle_l: {dorsiflexion: 18.4, inversion: 9.5}
+  - frame: 60
+    pose:
+      root: {translation: [-0.000, -0.060, 0.000], rotation: [0, 15, 0]}
+      lumbar: {flexion: 5, rotation: 0}
+      thorax: {flexion: 4, rotation: 0}
+      neck: {flexion: 4, rotation: -6}
+      head: {flexion: 6, rotation: 0}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 28.6, abduction: -3.6, rotation: 27.7}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 118.6, pronation: -62.8}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: -33.7, deviation: -15.9, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 23.9, abduction: 14.3, rotation: -21.1}
+      hip_l: {flexion: 12.8, abduction: 14.6, rotation: -22.1}
+      knee_r: {flexion: 37.5}
+      knee_l: {flexion: 37.5}
+      ankle_r: {dorsiflexion: 10.1, inversion: 3.7}
+      ankle_l: {dorsiflexion: 20, inversion: 8.3}
+  - frame: 62
+    pose:
+      root: {translation: [0.020, -0.060, -0.005], rotation: [0, 11, 0]}
+      lumbar: {flexion: 5, rotation: -3.5}
+      thorax: {flexion: 4, rotation: -2.5}
+      neck: {flexion: 4, rotation: -0.1}
+      head: {flexion: 6, rotation: 4}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 49.3, abduction: 5.5, rotation: -1.6}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 120.9, pronation: -77.8}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: -51.2, deviation: -24.4, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 24.7, abduction: 13.8, rotation: -16.8}
+      hip_l: {flexion: 11.6, abduction: 14.2, rotation: -26.5}
+      knee_r: {flexion: 36.1}
+      knee_l: {flexion: 38.2}
+      ankle_r: {dorsiflexion: 8.4, inversion: 5}
+      ankle_l: {dorsiflexion: 21.4, inversion: 7.2}
+  - frame: 64
+    pose:
+      root: {translation: [0.029, -0.060, -0.008], rotation: [0, 9.4, 0]}
+      lumbar: {flexion: 5, rotation: -4.9}
+      thorax: {flexion: 4, rotation: -3.5}
+      neck: {flexion: 4, rotation: 2.4}
+      head: {flexion: 6, rotation: 5.6}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 54.8, abduction: -20, rotation: -44.5}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 99.2, pronation: -90}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: -46.1, deviation: -35, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 25, abduction: 13.6, rotation: -15}
+      hip_l: {flexion: 11.2, abduction: 13.9, rotation: -28.3}
+      knee_r: {flexion: 35.3}
+      knee_l: {flexion: 38.4}
+      ankle_r: {dorsiflexion: 7.5, inversion: 5.5}
+      ankle_l: {dorsiflexion: 21.9, inversion: 6.6}
+  - frame: 66
+    pose:
+      root: {translation: [0.020, -0.060, -0.005], rotation: [0, 11, 0]}
+      lumbar: {flexion: 5, rotation: -3.5}
+      thorax: {flexion: 4, rotation: -2.5}
+      neck: {flexion: 4, rotation: -0.1}
+      head: {flexion: 6, rotation: 4}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 61.7, abduction: 40, rotation: 90}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 83.4, pronation: -90}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: -16.8, deviation: -35, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 24.7, abduction: 13.8, rotation: -16.8}
+      hip_l: {flexion: 11.6, abduction: 14.2, rotation: -26.5}
+      knee_r: {flexion: 36.1}
+      knee_l: {flexion: 38.2}
+      ankle_r: {dorsiflexion: 8.4, inversion: 5}
+      ankle_l: {dorsiflexion: 21.4, inversion: 7.2}
+  - frame: 68
+    pose:
+      root: {translation: [-0.000, -0.060, 0.000], rotation: [0, 15, 0]}
+      lumbar: {flexion: 5, rotation: 0}
+      thorax: {flexion: 4, rotation: 0}
+      neck: {flexion: 4, rotation: -6}
+      head: {flexion: 6, rotation: 0}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 68.1, abduction: 28.1, rotation: 74.9}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 98.2, pronation: -89}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: -29.7, deviation: -18.7, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 23.9, abduction: 14.3, rotation: -21.1}
+      hip_l: {flexion: 12.8, abduction: 14.6, rotation: -22.1}
+      knee_r: {flexion: 37.5}
+      knee_l: {flexion: 37.5}
+      ankle_r: {dorsiflexion: 10.1, inversion: 3.7}
+      ankle_l: {dorsiflexion: 20, inversion: 8.3}
+  - frame: 70
+    pose:
+      root: {translation: [-0.020, -0.060, 0.005], rotation: [0, 19, 0]}
+      lumbar: {flexion: 5, rotation: 3.5}
+      thorax: {flexion: 4, rotation: 2.5}
+      neck: {flexion: 4, rotation: -11.9}
+      head: {flexion: 6, rotation: -4}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 94.8, abduction: 11.4, rotation: 90}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 87, pronation: -90}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: -35.2, deviation: -35, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 23, abduction: 14.7, rotation: -25.3}
+      hip_l: {flexion: 14, abduction: 14.9, rotation: -17.7}
+      knee_r: {flexion: 38.6}
+      knee_l: {flexion: 36.5}
+      ankle_r: {dorsiflexion: 11.7, inversion: 2.6}
+      ankle_l: {dorsiflexion: 18.4, inversion: 9.5}
+  - frame: 72
+    pose:
+      root: {translation: [-0.029, -0.060, 0.008], rotation: [0, 20.6, 0]}
+      lumbar: {flexion: 5, rotation: 4.9}
+      thorax: {flexion: 4, rotation: 3.5}
+      neck: {flexion: 4, rotation: -14.4}
+      head: {flexion: 6, rotation: -5.6}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 46.7, abduction: -30, rotation: 19.6}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 73.9, pronation: -90}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: -44.4, deviation: -35, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 22.5, abduction: 14.8, rotation: -27.1}
+      hip_l: {flexion: 14.4, abduction: 15.1, rotation: -15.9}
+      knee_r: {flexion: 39.1}
+      knee_l: {flexion: 35.9}
+      ankle_r: {dorsiflexion: 12.4, inversion: 2}
+      ankle_l: {dorsiflexion: 17.7, inversion: 10.1}
+  - frame: 74
+    pose:
+      root: {translation: [-0.020, -0.060, 0.005], rotation: [0, 19, 0]}
+      lumbar: {flexion: 5, rotation: 3.5}
+      thorax: {flexion: 4, rotation: 2.5}
+      neck: {flexion: 4, rotation: -11.9}
+      head: {flexion: 6, rotation: -4}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 26.9, abduction: -21.5, rotation: 26.9}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 79.1, pronation: -71.4}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: -43.9, deviation: -13.2, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 23, abduction: 14.7, rotation: -25.3}
+      hip_l: {flexion: 14, abduction: 14.9, rotation: -17.7}
+      knee_r: {flexion: 38.6}
+      knee_l: {flexion: 36.5}
+      ankle_r: {dorsiflexion: 11.7, inversion: 2.6}
+      ankle_l: {dorsiflexion: 18.4, inversion: 9.5}
+  - frame: 76
+    pose:
+      root: {translation: [-0.000, -0.060, 0.000], rotation: [0, 15, 0]}
+      lumbar: {flexion: 5, rotation: 0}
+      thorax: {flexion: 4, rotation: 0}
+      neck: {flexion: 4, rotation: -6}
+      head: {flexion: 6, rotation: 0}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 28.6, abduction: -3.6, rotation: 27.7}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 118.6, pronation: -62.8}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: -33.7, deviation: -15.9, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 23.9, abduction: 14.3, rotation: -21.1}
+      hip_l: {flexion: 12.8, abduction: 14.6, rotation: -22.1}
+      knee_r: {flexion: 37.5}
+      knee_l: {flexion: 37.5}
+      ankle_r: {dorsiflexion: 10.1, inversion: 3.7}
+      ankle_l: {dorsiflexion: 20, inversion: 8.3}
+  - frame: 78
+    pose:
+      root: {translation: [0.020, -0.060, -0.005], rotation: [0, 11, 0]}
+      lumbar: {flexion: 5, rotation: -3.5}
+      thorax: {flexion: 4, rotation: -2.5}
+      neck: {flexion: 4, rotation: -0.1}
+      head: {flexion: 6, rotation: 4}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 49.3, abduction: 5.5, rotation: -1.6}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 120.9, pronation: -77.8}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: -51.2, deviation: -24.4, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 24.7, abduction: 13.8, rotation: -16.8}
+      hip_l: {flexion: 11.6, abduction: 14.2, rotation: -26.5}
+      knee_r: {flexion: 36.1}
+      knee_l: {flexion: 38.2}
+      ankle_r: {dorsiflexion: 8.4, inversion: 5}
+      ankle_l: {dorsiflexion: 21.4, inversion: 7.2}
+  - frame: 80
+    pose:
+      root: {translation: [0.029, -0.060, -0.008], rotation: [0, 9.4, 0]}
+      lumbar: {flexion: 5, rotation: -4.9}
+      thorax: {flexion: 4, rotation: -3.5}
+      neck: {flexion: 4, rotation: 2.4}
+      head: {flexion: 6, rotation: 5.6}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 54.8, abduction: -20, rotation: -44.5}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 99.2, pronation: -90}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: -46.1, deviation: -35, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 25, abduction: 13.6, rotation: -15}
+      hip_l: {flexion: 11.2, abduction: 13.9, rotation: -28.3}
+      knee_r: {flexion: 35.3}
+      knee_l: {flexion: 38.4}
+      ankle_r: {dorsiflexion: 7.5, inversion: 5.5}
+      ankle_l: {dorsiflexion: 21.9, inversion: 6.6}
+  - frame: 84
+    pose:
+      root: {translation: [0.000, -0.060, 0.000], rotation: [0, 11, 0]}
+      lumbar: {flexion: 1, rotation: -3.5}
+      thorax: {flexion: 2, rotation: -2.5}
+      neck: {flexion: 4, rotation: 0}
+      head: {flexion: 6, rotation: 4}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 70.4, abduction: 1.8, rotation: -4.6}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 115.6, pronation: -55.9}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: 14.9, deviation: -35, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 25.1, abduction: 12.6, rotation: -17.3}
+      hip_l: {flexion: 11.2, abduction: 15.4, rotation: -26.2}
+      knee_r: {flexion: 37.2}
+      knee_l: {flexion: 37.2}
+      ankle_r: {dorsiflexion: 9.6, inversion: 3.6}
+      ankle_l: {dorsiflexion: 20.3, inversion: 8.5}
+  - frame: 88
+    pose:
+      root: {translation: [0.000, -0.060, 0.000], rotation: [0, 10.2, 0]}
+      lumbar: {flexion: -1, rotation: -4.2}
+      thorax: {flexion: 1, rotation: -3}
+      neck: {flexion: 4, rotation: 1.2}
+      head: {flexion: 6, rotation: 4.8}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 85.6, abduction: -0.8, rotation: -10.2}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 125.9, pronation: -53.9}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: 19, deviation: -22.2, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 25.3, abduction: 12.2, rotation: -16.6}
+      hip_l: {flexion: 10.8, abduction: 15.6, rotation: -27}
+      knee_r: {flexion: 37.2}
+      knee_l: {flexion: 37.2}
+      ankle_r: {dorsiflexion: 9.5, inversion: 3.5}
+      ankle_l: {dorsiflexion: 20.3, inversion: 8.6}
+  - frame: 94
+    pose:
+      root: {translation: [0.000, -0.060, 0.000], rotation: [0, 11, 0]}
+      lumbar: {flexion: 2, rotation: -3.5}
+      thorax: {flexion: 2.5, rotation: -2.5}
+      neck: {flexion: 4, rotation: 0}
+      head: {flexion: 6, rotation: 4}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 70.6, abduction: 1, rotation: -10.6}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 141.3, pronation: -55.3}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: 14.9, deviation: -29.7, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 25.1, abduction: 12.6, rotation: -17.3}
+      hip_l: {flexion: 11.2, abduction: 15.4, rotation: -26.2}
+      knee_r: {flexion: 37.2}
+      knee_l: {flexion: 37.2}
+      ankle_r: {dorsiflexion: 9.6, inversion: 3.6}
+      ankle_l: {dorsiflexion: 20.3, inversion: 8.5}
+  - frame: 102
+    pose:
+      root: {translation: [0.000, -0.060, 0.000], rotation: [0, 12.6, 0]}
+      lumbar: {flexion: 4, rotation: -2.1}
+      thorax: {flexion: 3.5, rotation: -1.5}
+      neck: {flexion: 4, rotation: -2.4}
+      head: {flexion: 6, rotation: 2.4}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 52.1, abduction: -1.6, rotation: -13.4}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 144.6, pronation: -51}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: 21.5, deviation: -29.8, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 24.6, abduction: 13.3, rotation: -18.8}
+      hip_l: {flexion: 11.8, abduction: 15.1, rotation: -24.5}
+      knee_r: {flexion: 37.3}
+      knee_l: {flexion: 37.3}
+      ankle_r: {dorsiflexion: 9.8, inversion: 3.6}
+      ankle_l: {dorsiflexion: 20.2, inversion: 8.5}
+  - frame: 112
+    pose:
+      root: {translation: [0.000, -0.060, 0.000], rotation: [0, 13.4, 0]}
+      lumbar: {flexion: 5, rotation: -1.4}
+      thorax: {flexion: 4, rotation: -1}
+      neck: {flexion: 4, rotation: -3.6}
+      head: {flexion: 6, rotation: 1.6}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 48.4, abduction: -2, rotation: -12.7}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 146.3, pronation: -49.8}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: 23, deviation: -30.8, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 24.4, abduction: 13.6, rotation: -19.5}
+      hip_l: {flexion: 12.1, abduction: 14.9, rotation: -23.7}
+      knee_r: {flexion: 37.4}
+      knee_l: {flexion: 37.4}
+      ankle_r: {dorsiflexion: 9.9, inversion: 3.7}
+      ankle_l: {dorsiflexion: 20.1, inversion: 8.4}
+  - frame: 128
+    pose:
+      root: {translation: [0.000, -0.060, 0.000], rotation: [0, 13.4, 0]}
+      lumbar: {flexion: 5, rotation: -1.4}
+      thorax: {flexion: 4, rotation: -1}
+      neck: {flexion: 4, rotation: -3.6}
+      head: {flexion: 6, rotation: 1.6}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 48.4, abduction: -2, rotation: -12.7}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 146.3, pronation: -49.8}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: 23, deviation: -30.8, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 24.4, abduction: 13.6, rotation: -19.5}
+      hip_l: {flexion: 12.1, abduction: 14.9, rotation: -23.7}
+      knee_r: {flexion: 37.4}
+      knee_l: {flexion: 37.4}
+      ankle_r: {dorsiflexion: 9.9, inversion: 3.7}
+      ankle_l: {dorsiflexion: 20.1, inversion: 8.4}
+props:
+  - nunchaku: {hand: right, stick_length: 0.30, stick_radius: 0.0125, chain_length: 0.10}
