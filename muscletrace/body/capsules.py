@@ -53,9 +53,10 @@ class Capsules:
         return np.array(out, dtype=int).reshape(-1, 2)
 
 
-def segment_distance(p0: np.ndarray, p1: np.ndarray, q0: np.ndarray, q1: np.ndarray
-                     ) -> np.ndarray:
-    """Shortest distance between segments p0-p1 and q0-q1 (broadcast over leading axes).
+def segment_closest(p0: np.ndarray, p1: np.ndarray, q0: np.ndarray, q1: np.ndarray
+                    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Closest-point parameters (s on p0-p1, t on q0-q1) and distances of segment pairs
+    (broadcast over leading axes).
 
     The clamped closest-point parameters of Ericson, *Real-Time Collision Detection* (2005),
     §5.1.9, vectorised.
@@ -73,7 +74,13 @@ def segment_distance(p0: np.ndarray, p1: np.ndarray, q0: np.ndarray, q1: np.ndar
     s = np.where(t > 1, np.clip((b - c) / np.maximum(a, 1e-12), 0, 1), s)
     t = np.clip(t, 0, 1)
     diff = (p0 + s[..., None] * d1) - (q0 + t[..., None] * d2)
-    return np.linalg.norm(diff, axis=-1)
+    return s, t, np.linalg.norm(diff, axis=-1)
+
+
+def segment_distance(p0: np.ndarray, p1: np.ndarray, q0: np.ndarray, q1: np.ndarray
+                     ) -> np.ndarray:
+    """Shortest distance between segments p0-p1 and q0-q1 (broadcast over leading axes)."""
+    return segment_closest(p0, p1, q0, q1)[2]
 
 
 def point_segment(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -41,7 +41,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..body.capsules import Capsules, default_capsules
+from ..body.capsules import Capsules, default_capsules, segment_closest
 from ..body.skeleton import Skeleton, default_skeleton, mirror_points
 
 log = logging.getLogger(__name__)
@@ -274,7 +274,7 @@ class _Solver:
         mu_s, mu_k = FRICTION
         a, c, b = self.n, self.n + 1, self.n + 2
         for _ in range(passes):
-            s, t, dist = _closest_params(x[a][None], x[b][None], cap_a, cap_b)
+            s, t, dist = segment_closest(x[a][None], x[b][None], cap_a, cap_b)
             depth = radius + self.radius[c] - dist
             k = int(np.argmax(depth))
             dep = float(depth[k])
@@ -334,24 +334,6 @@ class _Solver:
         self._project(x, MAX_PROJECTIONS, tolerance=PROJECTION_TOLERANCE)
         v = (x - x0) / dt
         return x, v
-
-
-def _closest_params(p0, p1, q0, q1):
-    """Closest-point parameters (s on p, t on q) and distances of segment pairs (broadcast)."""
-    d1, d2, r = p1 - p0, q1 - q0, p0 - q0
-    a = np.einsum("...i,...i->...", d1, d1)
-    e = np.einsum("...i,...i->...", d2, d2)
-    f = np.einsum("...i,...i->...", d2, r)
-    c = np.einsum("...i,...i->...", d1, r)
-    b = np.einsum("...i,...i->...", d1, d2)
-    denom = a * e - b * b
-    s = np.where(denom > 1e-12, np.clip((b * f - c * e) / np.maximum(denom, 1e-12), 0, 1), 0.0)
-    t = (b * s + f) / np.maximum(e, 1e-12)
-    s = np.where(t < 0, np.clip(-c / np.maximum(a, 1e-12), 0, 1), s)
-    s = np.where(t > 1, np.clip((b - c) / np.maximum(a, 1e-12), 0, 1), s)
-    t = np.clip(t, 0, 1)
-    diff = (p0 + s[..., None] * d1) - (q0 + t[..., None] * d2)
-    return s, t, np.linalg.norm(diff, axis=-1)
 
 
 # ------------------------------------------------------------------------------------------------
