@@ -294,3 +294,23 @@ def concatenate(meshes: list[Mesh]) -> Mesh:
     keys = set.intersection(*(set(m.attributes) for m in meshes)) if meshes else set()
     attrs = {k: np.concatenate([m.attributes[k] for m in meshes]) for k in keys}
     return Mesh(verts, faces, attrs)
+
+
+def capped_grid_faces(rings: int, around: int) -> np.ndarray:
+    """Faces of a closed grid: vertex 0 a pole, then ``rings`` rings of ``around`` vertices,
+    then the other pole (the last vertex). Quads split along (a, c); ring-to-ring strips first,
+    then the two pole fans. Counter-clockwise seen from outside when the rings turn
+    counter-clockwise about the direction from the first pole to the last."""
+    m = around
+    i = np.arange(rings - 1)[:, None]
+    j = np.arange(m)[None, :]
+    a = 1 + i * m + j
+    b = 1 + i * m + (j + 1) % m
+    c = 1 + (i + 1) * m + (j + 1) % m
+    d = 1 + (i + 1) * m + j
+    jj = np.arange(m)
+    last = 1 + (rings - 1) * m
+    return np.concatenate([
+        np.stack([a, b, c], -1).reshape(-1, 3), np.stack([a, c, d], -1).reshape(-1, 3),
+        np.stack([np.zeros(m, int), 1 + (jj + 1) % m, 1 + jj], -1),
+        np.stack([last + jj, last + (jj + 1) % m, np.full(m, rings * m + 1)], -1)])

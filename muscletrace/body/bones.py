@@ -41,7 +41,7 @@ import numpy as np
 import yaml
 
 from ..errors import UserError
-from ..mesh import Mesh
+from ..mesh import Mesh, capped_grid_faces
 from ..yamlsource import Document, KeyPath, is_finite_number, parse_yaml
 from .skeleton import default_skeleton, euler_xyz, mirror_name, mirror_points
 
@@ -372,21 +372,7 @@ def ellipsoid_mesh(centre: np.ndarray, radii: np.ndarray, rotate: np.ndarray | N
     ring = np.stack([radii[0] * cp * ct, np.broadcast_to(radii[1] * sp, (nlat - 1, around)),
                      radii[2] * cp * st], axis=-1).reshape(-1, 3)
     verts = np.concatenate([[[0.0, -radii[1], 0.0]], ring, [[0.0, radii[1], 0.0]]])
-    m = around
-    i = np.arange(nlat - 2)[:, None]
-    j = np.arange(m)[None, :]
-    a = 1 + i * m + j
-    b = 1 + i * m + (j + 1) % m
-    c = 1 + (i + 1) * m + (j + 1) % m
-    d = 1 + (i + 1) * m + j
-    jj = np.arange(m)
-    last = 1 + (nlat - 2) * m
-    faces = np.concatenate([
-        np.stack([a, b, c], -1).reshape(-1, 3),
-        np.stack([a, c, d], -1).reshape(-1, 3),
-        np.stack([np.zeros(m, int), 1 + (jj + 1) % m, 1 + jj], -1),
-        np.stack([last + jj, last + (jj + 1) % m, np.full(m, len(verts) - 1)], -1),
-    ])
+    faces = capped_grid_faces(nlat - 1, around)
     if rotate is not None:
         verts = verts @ euler_xyz(np.asarray(rotate, dtype=float)).T
     # rings run from the -y pole to the +y pole with theta turning from +x to +z: that winding

@@ -13,7 +13,7 @@ from functools import cache
 
 import numpy as np
 
-from ..mesh import Mesh
+from ..mesh import Mesh, capped_grid_faces
 
 #: samples around a stick's circumference, along a link's ring and round a link's wire
 STICK_AROUND = 24
@@ -30,19 +30,7 @@ def _revolve(profile: np.ndarray, around: int) -> tuple[np.ndarray, np.ndarray]:
                      np.broadcast_to(inner[:, 1:], (len(inner), around))], axis=-1)
     verts = np.concatenate([[[0.0, 0.0, profile[0, 1]]], ring.reshape(-1, 3),
                             [[0.0, 0.0, profile[-1, 1]]]])
-    m, nr = around, len(inner)
-    i = np.arange(nr - 1)[:, None]
-    j = np.arange(m)[None, :]
-    a = 1 + i * m + j
-    b = 1 + i * m + (j + 1) % m
-    c = 1 + (i + 1) * m + (j + 1) % m
-    d = 1 + (i + 1) * m + j
-    jj = np.arange(m)
-    last = 1 + (nr - 1) * m
-    faces = np.concatenate([
-        np.stack([a, b, c], -1).reshape(-1, 3), np.stack([a, c, d], -1).reshape(-1, 3),
-        np.stack([np.zeros(m, int), 1 + (jj + 1) % m, 1 + jj], -1),
-        np.stack([last + jj, last + (jj + 1) % m, np.full(m, len(verts) - 1)], -1)])
+    faces = capped_grid_faces(len(inner), around)
     return verts, faces
 
 
