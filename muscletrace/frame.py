@@ -1,4 +1,4 @@
-"""One frame of geometry: motion -> skeleton -> bones and muscles (-> skin), pure numpy.
+"""One frame of geometry: motion -> skeleton -> bones and muscles -> skin, pure numpy.
 
 :class:`Body` holds everything that is built once per body (skeleton, bone meshes, compiled
 muscles); :func:`evaluate` turns one frame of a motion into world-space meshes. Frames are
@@ -76,6 +76,8 @@ class Frame:
     node_rotations: np.ndarray  # (N, 3, 3)
     node_translations: np.ndarray  # (N, 3)
     skin: Mesh | None = None
+    #: the skin's measurements (:func:`muscletrace.skin.skin_for_frame`) when it was computed
+    skin_stats: dict | None = None
     props: dict = field(default_factory=dict)
 
     @property
@@ -94,12 +96,22 @@ def _default_body() -> Body:
     return Body(skeleton, default_bones(), muscles)
 
 
-def evaluate(motion, frame: int, body: Body | None = None, muscles: bool = True) -> Frame:
-    """Geometry of ``frame`` of ``motion`` (a :class:`muscletrace.motion.Motion`)."""
+def evaluate(motion, frame: int, body: Body | None = None, muscles: bool = True,
+             skin: str | None = None, skin_stats: bool = False) -> Frame:
+    """Geometry of ``frame`` of ``motion`` (a :class:`muscletrace.motion.Motion`).
+
+    ``skin`` is a skin resolution (``"default"`` or ``"coarse"``) to also compute the frame's skin
+    with the motion's ``body.skin`` settings (``frame.skin``, ``frame.skin_stats``); it needs the
+    muscles. ``skin_stats`` adds the exact penetration and self-intersection counts (slower)."""
     body = body or Body.default()
     values = motion.channel_values(np.array([frame]))[0]
     k = {name: motion.muscle_k(name) for name in body.muscles}
     out = body.frame(values, k, frame=frame, time=motion.time(frame), muscles=muscles)
+    if skin is not None:
+        from .skin import skin_for_frame
+
+        out.skin, out.skin_stats = skin_for_frame(body, out, motion.body.skin, resolution=skin,
+                                                  stats=skin_stats)
     if motion.props:
         from .props import frame_props
 

@@ -126,6 +126,21 @@ def test_alpha_covers_the_body_and_not_the_background(frames, body_frame) -> Non
     assert rgb[0].mean() > 0.005 and rgb[-1].mean() > 0.005  # backdrop and floor are lit
 
 
+def test_the_skin_look_covers_the_anatomy_look(wave: Path, frames, tmp_path: Path) -> None:
+    """The skin encloses muscles and bones: its silhouette (alpha) covers the anatomy look's, the
+    only object id in it is the skin, and the id layer names it."""
+    out = tmp_path / "s.####.exr"
+    assert cli(WAVE, "--preset", "ci", "-f", "7", "--look", "skin", "-o", str(out)) == 0
+    header, ch = read_exr(tmp_path / "s.0007.exr")
+    assert header["muscletrace/look"] == "skin"
+    names = header["muscletrace/ids"].split(",")
+    assert [names[i - 1] for i in np.unique(ch["id.I"][ch["A"] > 0.5])] == ["skin"]
+    anatomy = frames[7][1]["A"].astype(np.float32) > 0.5
+    skin = ch["A"].astype(np.float32) > 0.5
+    assert skin.sum() > anatomy.sum()
+    assert (anatomy & ~skin).sum() <= 0.02 * anatomy.sum()
+
+
 def test_id_names_real_objects(frames, body_frame) -> None:
     for header, ch in frames.values():
         names = header["muscletrace/ids"].split(",")
@@ -260,8 +275,6 @@ BAD_SCENE = "muscletrace_scene: 1\ncamera:\n  fov: 30\n  zoom: 2\n"
     (["--spp", "0"], "--spp: 0 must be in 1..65536"),
     (["--seed", "-1"], "--seed: -1 must be in"),
     (["-f", "9-3"], "-f/--frames: reversed range"),
-    (["--look", "skin"], "--look: look 'skin' needs the skin mesh, which this version does not "
-                         "build yet; use --look anatomy"),
     (["--set", "body.k=9"], "body.k"),
     (["--scene", "{tmp}/bad.yaml"], "bad.yaml:4: camera.zoom: unknown key"),
     (["--scene", "{tmp}/missing.yaml"], "missing.yaml: file not found"),
@@ -384,7 +397,7 @@ def test_bundled_scene_loads_and_looks_choose_classes() -> None:
     assert len(select(get_look("xray"), items)) == 4
     assert resolve(config, get_look("xray"), "skin").opacity < 0.5
     assert resolve(config, get_look("anatomy"), "skin").opacity == 1.0
-    with pytest.raises(UserError, match="needs the skin mesh"):
+    with pytest.raises(UserError, match="look 'skin' needs skin meshes, and the frame has none"):
         select(get_look("skin"), items[:2])
 
 

@@ -183,6 +183,28 @@ def test_record_has_the_pinned_keys(body):
     assert 0.004 < rec["mean_distance"] < 0.015
 
 
+def test_inspect_json_reports_the_skin(model, capsys):
+    """``inspect --json`` carries the pinned ``"skin"`` object per frame; ``--no-skin`` drops it."""
+    import json
+
+    from muscletrace.cli import main
+
+    assert main(["inspect", str(ELBOW), "-f", "1,31", "--json", "--skin-resolution", RES]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert len(lines) == 2
+    for line, frame in zip(lines, (1, 31)):
+        rec = json.loads(line)
+        assert rec["frame"] == frame and list(rec)[-2:] == ["skin", "props"]
+        skin = rec["skin"]
+        assert tuple(skin) == RECORD_KEYS
+        assert skin["vertices"] == len(model.rest.vertices)
+        assert skin["faces"] == len(model.faces) and skin["watertight"] is True
+        assert 0 < skin["mean_distance"] < skin["max_distance"] and skin["max_penetration"] >= 0
+        assert isinstance(skin["self_intersections"], int) and skin["self_intersections"] >= 0
+    assert main(["inspect", str(ELBOW), "-f", "1", "--json", "--no-skin"]) == 0
+    assert "skin" not in json.loads(capsys.readouterr().out)
+
+
 def test_factorised_once_and_frames_independent(model, body):
     a, b = _pose(body, elbow_r__flexion=60), _pose(body, knee_r__flexion=40)
     fa = body.frame(a)

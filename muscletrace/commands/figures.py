@@ -11,9 +11,8 @@ labelled sheet (METHOD.md §1.7):
 
 These are the ``anatomy`` look; the same sheets in the other looks are ``<figure>_skin.png`` and
 ``<figure>_xray.png``. A figure's camera is the scene's, with the figure's own azimuth, elevation
-and (for the arm) ``camera.focus`` (see :mod:`muscletrace.render.config`). A set that cannot be made
-(the ``skin`` look needs the skin mesh) is reported at the end, the others are still written, and
-the command exits 1; it exits 0 when every sheet was written and 2 on a usage error found before
+and (for the arm) ``camera.focus`` (see :mod:`muscletrace.render.config`). A sheet that cannot be made
+(a failed render) is reported at the end, the others are still written, and the command exits 1; it exits 0 when every sheet was written and 2 on a usage error found before
 rendering. The rendered EXR frames are kept under ``OUTDIR/frames/`` with ``--keep-frames``.
 """
 
@@ -169,12 +168,13 @@ def run(args: argparse.Namespace) -> int:
             width, height = fixed or frame_size(preset, fig.aspect)
             options = RenderOptions(width=width, height=height, spp=spp, look=look,
                                     variant=args.variant, seed=args.seed, denoise=bool(denoise),
-                                    denoise_quality=preset[4], aov_samples=preset[5])
+                                    denoise_quality=preset[4], aov_samples=preset[5],
+                                    skin_resolution=preset[6])
             try:
                 images, labels = _render_figure(fig, [j for j in jobs if j[0] is fig], options,
                                                 frames_root / name)
             except UserError as err:
-                failures.append(f"{name}.png: not made: {err.reason.split('; use --look')[0]}")
+                failures.append(f"{name}.png: not made: {err.reason}")
                 continue
             except Exception as exc:  # noqa: BLE001 - a failed render: report it, go on
                 log.exception("%s.png: rendering failed", name)

@@ -1,5 +1,9 @@
-"""``muscletrace inspect MOTION [-f FRAMES] [--set KEY=VALUE ...] [--json]``: per-frame joints and
-muscle measurements, as JSON Lines or a readable table."""
+"""``muscletrace inspect MOTION [-f FRAMES] [--set KEY=VALUE ...] [--json]``: per-frame joints,
+muscle, skin and prop measurements, as JSON Lines or a readable table.
+
+The ``"skin"`` object (:func:`muscletrace.skin.skin_record`) is measured exactly: penetration
+against the real muscle and bone meshes and self-intersecting face pairs, a few seconds per frame
+at the default resolution (``--skin-resolution coarse`` is faster, ``--no-skin`` leaves it out)."""
 
 from __future__ import annotations
 
@@ -7,8 +11,11 @@ import argparse
 import json
 import sys
 
+from tqdm import tqdm
+
 from ..frame import Body, Frame, evaluate
 from ..props import props_record
+from ..skin import skin_record
 from .common import (
     add_frames_argument,
     add_motion_argument,
@@ -21,12 +28,16 @@ from .common import (
 def register(sub) -> None:
     p = sub.add_parser("inspect", help="report joints and muscles per frame",
                        description="Compute every requested frame's skeleton and muscles and "
-                                   "report joint positions and muscle lengths, radius scales "
-                                   "and volumes.")
+                                   "report joint positions, muscle lengths, radius scales "
+                                   "and volumes, the skin's measurements and prop positions.")
     add_motion_argument(p)
     add_frames_argument(p)
     add_set_argument(p)
     p.add_argument("--json", action="store_true", help="JSON Lines, one object per frame")
+    p.add_argument("--skin-resolution", choices=("default", "coarse"), default="default",
+                   help="skin mesh to measure: default (about 40k vertices) or coarse (about 7k)")
+    p.add_argument("--no-skin", action="store_true",
+                   help="leave the skin out (no \"skin\" object; much faster)")
     p.set_defaults(func=run)
 
 
@@ -59,10 +70,14 @@ def frame_record(frame: Frame, body: Body) -> dict:
                                 "radius_scale": _round(d["radius_scale"])}
                             for h, d in st.heads.items()}
         muscles[name] = rec
-    return {"frame": frame.frame, "time": _round(frame.time),
-            "joints": {j: {"position": [_metres(c) for c in p]}
-                       for j, p in frame.joints.items()},
-            "muscles": muscles, "props": props_record(frame)}
+    record = {"frame": frame.frame, "time": _round(frame.time),
+              "joints": {j: {"position": [_metres(c) for c in p]}
+                         for j, p in frame.joints.items()},
+              "muscles": muscles}
+    if frame.skin_stats is not None:
+        record["skin"] = skin_record(frame.skin_stats)
+    record["props"] = props_record(frame)
+    return record
 
 
 def run(args: argparse.Namespace) -> int:
@@ -70,8 +85,12 @@ def run(args: argparse.Namespace) -> int:
     frames = selected_frames(args, motion)
     body = Body.default()
     out = sys.stdout
-    for f in frames:
-        record = frame_record(evaluate(motion, f, body=body), body)
+    skin = None if args.no_skin else args.skin_resolution
+    bar = tqdm(frames, desc="inspect", unit="frame", disable=len(frames) < 2 or skin is None
+               or not sys.stderr.isatty(), file=sys.stderr, leave=False)
+    for f in bar:
+        frame = evaluate(motion, f, body=body, skin=skin, skin_stats=True)
+        record = frame_record(frame, body)
         if args.json:
             out.write(json.dumps(record, separators=(",", ":")) + "\n")
         else:
@@ -92,6 +111,14 @@ def _table(rec: dict, out) -> None:
                   f"{m['belly_length']:>8.4f}{m['radius_scale']:>7.3f}"
                   f"{m['volume'] / m['rest_volume']:>9.4f}{m['vertices']:>7d}  "
                   f"{'yes' if m['watertight'] else 'NO'}\n")
+    if "skin" in rec:
+        s = rec["skin"]
+        out.write(f"  skin: {s['vertices']} vertices, {s['faces']} faces, "
+                  f"{'watertight' if s['watertight'] else 'NOT watertight'}, area {s['area']:.4f} "
+                  f"m^2, distance to tissue mean {s['mean_distance'] * 1e3:.2f} mm, max "
+                  f"{s['max_distance'] * 1e3:.2f} mm, deepest inside {s['max_penetration'] * 1e3:.2f}"
+                  f" mm, {s['self_intersections']} self-intersecting face pairs, energy "
+                  f"{s['energy']:.5g} after {s['iterations']} iterations\n")
 
 
 __all__ = ["frame_record"]

@@ -18,12 +18,13 @@ from ..errors import UserError
 log = logging.getLogger(__name__)
 
 #: preset -> (width, height, spp, denoise ("auto": when pyoidn is installed), OIDN quality,
-#: AOV rays per axis)
+#: AOV rays per axis, skin resolution)
 PRESETS = {
-    "ci": (96, 64, 4, False, "high", 1),
-    "preview": (640, 360, 16, "auto", "fast", 2),
-    "film": (1920, 1080, 256, "auto", "high", 3),
+    "ci": (96, 64, 4, False, "high", 1, "coarse"),
+    "preview": (640, 360, 16, "auto", "fast", 2, "default"),
+    "film": (1920, 1080, 256, "auto", "high", 3, "default"),
 }
+SKIN_RESOLUTIONS = ("default", "coarse")
 LOOK_NAMES = ("anatomy", "skin", "xray")
 VARIANT_NAMES = ("auto", "scalar_rgb", "llvm_ad_rgb", "cuda_ad_rgb")
 MAX_SIZE = 16384
@@ -48,6 +49,9 @@ def register(subparsers) -> None:
     p.add_argument("--resolution", metavar="WxH", help="image size, e.g. 1280x720")
     p.add_argument("--look", choices=LOOK_NAMES, default="anatomy",
                    help="anatomy (bones + muscles), skin, xray (through a translucent skin)")
+    p.add_argument("--skin-resolution", choices=SKIN_RESOLUTIONS, default=None,
+                   help="skin mesh for the skin and xray looks: default (about 40k vertices) or "
+                        "coarse (about 7k); default: coarse for the ci preset, else default")
     p.add_argument("--variant", choices=VARIANT_NAMES, default="auto",
                    help="Mitsuba variant (auto: cuda_ad_rgb, else llvm_ad_rgb, else scalar_rgb)")
     p.add_argument("--seed", type=int, default=0, metavar="N", help="sampler seed (default 0)")
@@ -81,7 +85,8 @@ def options_from_args(args: argparse.Namespace):
     from ..render import denoise as oidn
     from ..render.pipeline import RenderOptions
 
-    width, height, spp, denoise, quality, aov = PRESETS[args.preset]
+    width, height, spp, denoise, quality, aov, skin = PRESETS[args.preset]
+    skin = args.skin_resolution or skin
     if args.resolution is not None:
         width, height = parse_resolution(args.resolution)
     if args.spp is not None:
@@ -99,7 +104,8 @@ def options_from_args(args: argparse.Namespace):
             log.info("not denoising: pyoidn is not installed (%s)", oidn.INSTALL_HINT)
     return RenderOptions(width=width, height=height, spp=spp, look=args.look,
                          variant=args.variant, seed=args.seed, denoise=bool(denoise),
-                         denoise_quality=quality, preview_png=args.preview, aov_samples=aov)
+                         denoise_quality=quality, preview_png=args.preview, aov_samples=aov,
+                         skin_resolution=skin)
 
 
 def run(args: argparse.Namespace) -> int:

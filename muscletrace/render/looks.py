@@ -6,11 +6,11 @@ classes that are visible and adjusts their materials:
 
 - ``anatomy`` - bones, muscles (with their tendons), separate tendons and props; no skin. The
   paper's figures.
-- ``skin`` - the skin and props. It needs the skin mesh (the skin issue); until a frame provides
-  one, asking for it is a :class:`~muscletrace.errors.UserError`, never a silent substitute.
+- ``skin`` - the skin and props. The render job computes the skin for the looks that show it
+  (:mod:`muscletrace.skin`); a frame without one is a :class:`~muscletrace.errors.UserError`,
+  never a silent substitute.
 - ``xray`` - muscles and bones seen through a faint, translucent skin; the muscles are partly
-  transparent too, so the bones show through them. Without a skin mesh it shows the see-through
-  muscles over the bones.
+  transparent too, so the bones show through them.
 
 A scene file may override any look's materials (``looks: {xray: {skin: {opacity: 0.2}}}``).
 """
@@ -105,9 +105,6 @@ def select(look: Look, items: list[Item]) -> list[Item]:
     present = {item.tissue for item in items}
     for tissue in look.requires:
         if tissue not in present:
-            if tissue == "skin":
-                raise UserError(f"look {look.name!r} needs the skin mesh, which this version does "
-                                "not build yet; use --look anatomy", key="--look")
             raise UserError(f"look {look.name!r} needs {tissue} meshes, and the frame has none",
                             key="--look")
     shown = [item for item in items if item.tissue in look.visible]

@@ -49,6 +49,7 @@ class RenderOptions:
     preview_png: bool = False
     aov_samples: int = 2
     max_depth: int | None = None
+    skin_resolution: str = "default"  # default (about 40k vertices) | coarse (about 7k)
 
 
 def stage_of(motion: Any, body: Any, evaluate) -> Stage:
@@ -104,10 +105,18 @@ class RenderJob:
         self.camera: PinholeCamera | None = None
         self._first: tuple[int, list[Item]] | None = None
 
+    def frame_geometry(self, frame: int):
+        """The :class:`muscletrace.frame.Frame` of ``frame``, with the skin when the look shows
+        it (at :attr:`RenderOptions.skin_resolution`)."""
+        if "skin" in self.look.visible:
+            return self.evaluate(self.motion, frame, body=self.body,
+                                 skin=self.options.skin_resolution)
+        return self.evaluate(self.motion, frame, body=self.body)
+
     def check(self, frame: int) -> None:
         """Evaluate ``frame`` and check the look can show it (:class:`UserError` otherwise), before
         any rendering. The geometry is kept for the first rendered frame."""
-        every = frame_items(self.evaluate(self.motion, frame, body=self.body))
+        every = frame_items(self.frame_geometry(frame))
         unknown = sorted(set(self.config.camera.focus) - {i.name for i in every
                                                            if i.tissue in ("bone", "prop")})
         if unknown:
@@ -155,8 +164,7 @@ class RenderJob:
         if self._first is not None and self._first[0] == planned.frame:
             items = self._first[1]
         else:
-            items = select(self.look, frame_items(
-                self.evaluate(self.motion, planned.frame, body=self.body)))
+            items = select(self.look, frame_items(self.frame_geometry(planned.frame)))
         self._first = None
         t["geometry"] = time.perf_counter() - t0
         t0 = time.perf_counter()

@@ -36,11 +36,13 @@ def skin_model(body, resolution: str = "default"):
 
 
 def frame_stats(model, result, frame, exact: bool = True) -> dict:
-    """Measurements of one frame's skin: counts, closedness, area, distances to the tissue
-    (bound queries), the deepest vertex inside any muscle or bone (exact, against the real
-    meshes, when ``exact``), self-intersecting face pairs, the film's energy and iterations."""
+    """Measurements of one frame's skin: counts, closedness, area, the distances from the skin's
+    vertices to the nearest muscle or bone surface, the deepest vertex inside any of them and the
+    self-intersecting face pairs (all exact, against the real meshes, when ``exact``; otherwise
+    the distances come from the film's bound queries, which saturate 5 cm out, and the
+    self-intersections are -1), the film's energy and iterations."""
     from .intersections import count_self_intersections
-    from .queries import inside_depth
+    from .queries import inside_depth, unsigned_distance
 
     x, faces = result.vertices, result.faces
     mesh = Mesh(x, faces)
@@ -62,6 +64,10 @@ def frame_stats(model, result, frame, exact: bool = True) -> dict:
     if exact:
         tissue = [(m.vertices, m.faces) for m in frame.bones.values()]
         tissue += [(st.mesh.vertices, st.mesh.faces) for st in frame.muscle_states.values()]
+        # exact (unbounded) distances to the real meshes: the bound queries saturate far out
+        d = unsigned_distance(x, tissue, limit=1.0, k=8)
+        stats["mean_distance"] = float(d.mean())
+        stats["max_distance"] = float(d.max())
         stats["max_penetration"] = float(inside_depth(x, tissue).max())
         stats["self_intersections"] = count_self_intersections(x, faces)
     else:
