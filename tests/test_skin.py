@@ -21,6 +21,10 @@ from muscletrace.skin.queries import GridSDF, closest_on_triangles, inside_depth
 ROOT = Path(__file__).resolve().parents[1]
 ELBOW = ROOT / "motions" / "elbow_bend.yaml"
 WAVE = ROOT / "motions" / "example_wave.yaml"
+KICK = ROOT / "motions" / "knee_kick.yaml"
+NUNCHAKU = ROOT / "motions" / "nunchaku.yaml"
+ALL_MOTIONS = [ELBOW, WAVE, KICK, NUNCHAKU]
+ALL_IDS = ["elbow_bend", "example_wave", "knee_kick", "nunchaku"]
 RES = "coarse"
 
 
@@ -318,16 +322,18 @@ def test_biceps_bulge_shows_in_the_skin(body):
 
 
 @pytest.mark.xfail(strict=True, reason="measured at the coarse resolution: 140° elbow flexion "
-                   "leaves about 110-150 self-intersecting face pairs in the elbow crease and "
-                   "about 2.2 mm penetration; the crease needs real contact handling")
+                   "leaves 60 self-intersecting face pairs in the elbow crease after the "
+                   "self-contact pass (153 before it), penetration 0; the crease needs contact "
+                   "that converges where the tissue leaves no room")
 def test_no_penetration_or_self_intersection_at_140_degree_elbow(body):
     _, _, st = _skin(body, _pose(body, **ELBOW_140))
     assert st["max_penetration"] <= 0.001 and st["self_intersections"] == 0
 
 
 @pytest.mark.xfail(strict=True, reason="measured at the coarse resolution: 150° knee flexion "
-                   "leaves about 500-600 self-intersecting face pairs where the calf folds onto "
-                   "the hamstrings, and 7-10 mm penetration where those muscles overlap")
+                   "leaves 372 self-intersecting face pairs where the calf folds onto the "
+                   "hamstrings (509 before the self-contact pass) and 5.2 mm penetration where "
+                   "those muscles overlap by up to 17 mm")
 def test_no_penetration_or_self_intersection_at_150_degree_knee(body):
     _, _, st = _skin(body, _pose(body, **KNEE_150))
     assert st["max_penetration"] <= 0.001 and st["self_intersections"] == 0
@@ -380,11 +386,11 @@ def test_export_user_errors(tmp_path):
 # -- slow: every bundled frame, the default resolution ------------------------------------------
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="measured at the coarse resolution: every frame of "
-                   "elbow_bend has 12-153 self-intersecting face pairs (hands against the "
-                   "thighs, armpit, the elbow crease as it bends), example_wave 0-241 (the "
-                   "raised arm's armpit and shoulder), up to 7.7 mm penetration")
-@pytest.mark.parametrize("path", [ELBOW, WAVE], ids=["elbow_bend", "example_wave"])
+@pytest.mark.xfail(strict=True, reason="measured at the coarse resolution: elbow_bend ends with "
+                   "60 crossing face pairs at 140°, knee_kick 380-640 pairs and 14-15 mm "
+                   "penetration in the chambered kick, nunchaku 180-230 pairs and 17-27 mm "
+                   "(the arm across the chest, the pectoralis fan)")
+@pytest.mark.parametrize("path", ALL_MOTIONS, ids=ALL_IDS)
 def test_every_bundled_frame_clean(body, path):
     from muscletrace.frame import evaluate
     from muscletrace.motion import load_motion
@@ -397,7 +403,7 @@ def test_every_bundled_frame_clean(body, path):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("path", [ELBOW, WAVE], ids=["elbow_bend", "example_wave"])
+@pytest.mark.parametrize("path", ALL_MOTIONS, ids=ALL_IDS)
 def test_every_bundled_frame(body, model, path):
     from muscletrace.frame import evaluate
     from muscletrace.motion import load_motion

@@ -35,11 +35,16 @@ Measured here it does not reduce the self-intersections of deep creases and cost
 much, so it is off by default. Either way the result depends only on the pose: frames stay
 independent.
 
+Last, a self-contact pass (:mod:`.contact`) finds the skin's own crossing triangles where two
+sheets meet and pushes them apart, out of the crease, re-applying the tissue constraints after
+each round (:data:`CONTACT_ROUNDS`; the round with the fewest crossings is kept).
+
 What this does not do (measured, see the tests marked xfail): deep creases (140° elbow, 150°
-knee) and the hands resting against the thighs still leave self-intersecting face pairs, and
-where the muscle meshes themselves overlap (calf against hamstrings) the skin can end a few
-millimetres inside one of them. The fix needs real contact handling (skin sliding out of the
-crease with its triangles shrinking), not a better projection.
+knee, the chambered kick) still leave crossing face pairs (the contact pass removes about half
+to two thirds of them), and where the muscle meshes themselves overlap by 1-2 cm (calf against
+hamstrings, biceps against brachioradialis) or a fan folds (pectoralis with the arm across the
+chest) the skin can end up to a few centimetres inside one of them: the sheet primitives of the
+fans and the contact between overlapping tissues are the weak points.
 """
 
 from __future__ import annotations
@@ -52,6 +57,7 @@ from scipy import sparse
 from scipy.sparse import linalg as sla
 
 from ..mesh import Mesh, cross3, is_closed_oriented
+from .contact import SelfContact
 from .queries import KIND_BONE, KIND_SHEET, KIND_TUBE, Binding, TissueModel, candidate_pairs
 from .rest import RestSkin, resolution, rest_skin
 
@@ -61,7 +67,7 @@ log = logging.getLogger(__name__)
 REFERENCE_LENGTH = 0.01
 
 #: bump when the binding or the bone grids change, so stale disk caches are ignored
-BINDING_VERSION = 9
+BINDING_VERSION = 10
 
 #: outer iterations (closest points -> solve) per step
 ITERATIONS = 2
@@ -82,6 +88,9 @@ FACING = -0.2
 #: where two skins are pressed together, a vertex may come this near (m) to its own tissue
 CONTACT_FLOOR = 0.0001
 
+#: rounds of the self-contact pass (crossing sheets pushed apart, then the tissue constraints)
+CONTACT_ROUNDS = 4
+
 #: poses (channel -> degrees) at which the binding looks for tissue that can come near the skin
 BINDING_POSES = (
     {},
@@ -100,6 +109,10 @@ BINDING_POSES = (
 #: a primitive is bound to a vertex when it comes within this distance of the vertex's nearest
 #: primitive in some binding pose
 BIND_MARGIN = 0.008
+
+#: a fan's sheet points are bound this much further out: a thick fan (gluteus, pectoralis) slides
+#: and thickens under the skin (with k), so the sheet point nearest a vertex changes with the pose
+SHEET_MARGIN = 0.035
 
 #: ... or when it comes within this distance of the vertex at all (creases: the other limb's
 #: tissue must be seen by the whole crease, not only by the vertices deepest inside it)
@@ -305,6 +318,7 @@ class SkinModel:
         #: triangle edges of the two sheets do not cross between their vertices)
         self.gap = 0.0005 + float(edge) ** 2 / (8 * 0.03)
         self.closed = is_closed_oriented(self.faces)
+        self.contact = SelfContact(v0, self.faces, self.gap)
 
     # -- construction -----------------------------------------------------------------------
     def _muscle_vertices(self, frame) -> np.ndarray:
@@ -382,7 +396,8 @@ class SkinModel:
             d, _ = tm.pairs(pose, x[pv], pk, pp)
             dmin = np.full(len(x), np.inf)
             np.minimum.at(dmin, pv, d)
-            keep = (d < dmin[pv] + BIND_MARGIN) | ((pk == KIND_BONE) & (d < dmin[pv] + 0.03))
+            keep = ((d < dmin[pv] + BIND_MARGIN) | ((pk == KIND_BONE) & (d < dmin[pv] + 0.03))
+                    | ((pk == KIND_SHEET) & (d < dmin[pv] + SHEET_MARGIN)))
             key = pv.astype(np.int64) * 4096 + tm.entity(pk, pp)
             if own_keys is None:
                 nearest_bone = np.arange(len(v0)) * 4096 + self.weight_nodes[:, 0]
@@ -486,10 +501,31 @@ class SkinModel:
                 t -= np.einsum("ij,ij->i", t, u)[:, None] * u
                 t /= np.maximum(np.linalg.norm(t, axis=1, keepdims=True), 1e-9)
                 x[both] += (floor - dn)[both, None] * t
-            new = self.binding.split(self.tissue, pose, x, mask=moved)
-            q = tuple(np.where(moved[:, None], n, o) if o.ndim == 2 else np.where(moved, n, o)
-                      for n, o in zip(new, q))
+            q = self._requery(pose, x, q, moved)
         return x, q
+
+    def _requery(self, pose, x: np.ndarray, q, moved: np.ndarray):
+        """The query ``q`` with the ``moved`` vertices queried again at x."""
+        new = self.binding.split(self.tissue, pose, x, mask=moved)
+        return tuple(np.where(moved[:, None], n, o) if o.ndim == 2 else np.where(moved, n, o)
+                     for n, o in zip(new, q))
+
+    def _untangle(self, x: np.ndarray, pose, h: np.ndarray, q):
+        """Self-contact rounds (:mod:`.contact`): push crossing sheets of the skin apart, then
+        re-apply the tissue constraints to the moved vertices. Stops when nothing crosses;
+        returns the round with the fewest crossing face pairs (the rounds need not improve
+        monotonically where the tissue leaves no room), its query and the rounds run."""
+        best = None
+        rounds = 0
+        for rounds in range(CONTACT_ROUNDS + 1):
+            pairs = self.contact.crossing(x)
+            if best is None or len(pairs) < best[0]:
+                best = (len(pairs), x, q)
+            if not len(pairs) or rounds == CONTACT_ROUNDS:
+                break
+            x, moved = self.contact.push(x, pairs)
+            x, q = self._constrain(x, pose, h, self._requery(pose, x, q, moved))
+        return best[1], best[2], rounds
 
     def _iterate(self, x: np.ndarray, pose, h: np.ndarray, eps1: float, eps2: float,
                  iterations: int, q=None):
@@ -540,6 +576,7 @@ class SkinModel:
             iterations += (steps - 1) * ITERATIONS
             q = None
         x, q = self._iterate(x, pose, h, eps1, eps2, ITERATIONS, q)
+        x, q, contact_rounds = self._untangle(x, pose, h, q)
         d = np.minimum(q[0], q[2])
         iterations += ITERATIONS
         e, ec, ed = self.energy(x, d, h, eps1, eps2)

@@ -1,0 +1,145 @@
+"""Self-contact of the skin: finding the sheets of the skin that cross each other and pushing them
+apart (METHOD.md §3b, "a collision pass on the skin's own triangles").
+
+Where two parts of the body press together (inside of the elbow, back of the knee, armpit, groin)
+the two skins over them can cross, because each follows its own tissue. The skin is one closed,
+outward-oriented surface, so two of its sheets in contact face each other, and each must stay on
+the outer side of the other. Per round:
+
+1. *Broad phase*: pairs of vertices nearer than a little more than the longest edge (a k-d
+   tree) that are far apart on the rest skin: those are distinct sheets come together. Two
+   crossing triangles always have such a pair of corners, since the crossing point is within an
+   edge of a corner of each.
+2. *Narrow phase*: the faces round those vertices are tested exactly for crossing
+   (:func:`.intersections.intersecting_pairs`).
+3. *Response*: for a crossing pair of faces A, B that face each other, every corner of A behind
+   B's plane (or nearer to it than the gap) moves by half the shortfall out of the crease: along
+   the sum of the two faces' normals, which points out of the V the two sheets make and away
+   from both tissues (along B's normal where the sheets are parallel); the same for B. The moves
+   of a vertex are averaged over its pairs (the Jacobi form of position-based contact, Müller et
+   al., "Position based dynamics", 2007). Crossing faces that
+   do not face each other are a fold of one sheet: their corners move to the mean of their
+   neighbours (a Laplacian step), which unfolds it.
+
+The caller re-applies its constraints against the tissue after each round (:mod:`.film`).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy import sparse
+from scipy.spatial import cKDTree
+
+from ..mesh import cross3
+from .intersections import intersecting_pairs
+
+#: the broad phase looks this many times the longest edge (at the 99th percentile) around a vertex
+REACH = 1.25
+
+#: vertices nearer than this many mean edges on the rest skin are on the same sheet
+SAME_SHEET = 1.2
+
+#: a crossing corner slides out of the crease along the sum of the two faces' normals when that
+#: sum is at least this long (the sheets meet in a V), else along the other face's normal
+OPENING = 0.3
+
+#: the longest move (m) of a vertex in one round
+MAX_STEP = 0.01
+
+#: crossing faces whose normals make a cosine below this face each other (two sheets in contact)
+FACING = -0.2
+
+
+class SelfContact:
+    """Self-contact of one fixed-topology skin (built once per skin model).
+
+    Parameters
+    ----------
+    rest_vertices, faces
+        The rest skin.
+    gap
+        The separation (m) kept between two sheets in contact.
+    """
+
+    def __init__(self, rest_vertices: np.ndarray, faces: np.ndarray, gap: float):
+        self.rest = np.asarray(rest_vertices, float)
+        self.faces = np.asarray(faces, np.int64)
+        self.gap = float(gap)
+        n = len(self.rest)
+        e = np.concatenate([self.faces[:, [0, 1]], self.faces[:, [1, 2]], self.faces[:, [2, 0]]])
+        self.edges = np.unique(np.sort(e, axis=1), axis=0)
+        self.same_sheet = SAME_SHEET * float(np.mean(np.linalg.norm(
+            self.rest[self.edges[:, 0]] - self.rest[self.edges[:, 1]], axis=1)))
+        rows = self.faces.ravel()
+        cols = np.repeat(np.arange(len(self.faces)), 3)
+        #: vertex -> incident faces (CSR)
+        self.vertex_faces = sparse.csr_matrix((np.ones(len(rows), bool), (rows, cols)),
+                                              shape=(n, len(self.faces)))
+        adj = sparse.coo_matrix((np.ones(2 * len(self.edges)),
+                                 (np.r_[self.edges[:, 0], self.edges[:, 1]],
+                                  np.r_[self.edges[:, 1], self.edges[:, 0]])), shape=(n, n))
+        self.adjacency = adj.tocsr()
+        self.degree = np.asarray(self.adjacency.sum(1)).ravel()
+
+    def near_vertices(self, x: np.ndarray) -> np.ndarray:
+        """Vertices (indices) near a vertex of another sheet (the broad phase)."""
+        edge = np.linalg.norm(x[self.edges[:, 0]] - x[self.edges[:, 1]], axis=1)
+        reach = REACH * float(np.percentile(edge, 99))
+        pairs = cKDTree(x).query_pairs(reach, output_type="ndarray")
+        if not len(pairs):
+            return np.zeros(0, np.int64)
+        far = np.linalg.norm(self.rest[pairs[:, 0]] - self.rest[pairs[:, 1]], axis=1)
+        pairs = pairs[far > self.same_sheet]
+        return np.unique(pairs.ravel())
+
+    def crossing(self, x: np.ndarray) -> np.ndarray:
+        """Pairs (P, 2) of faces of the skin at positions x that cross each other, found in the
+        regions where distinct sheets come near each other."""
+        verts = self.near_vertices(x)
+        if not len(verts):
+            return np.zeros((0, 2), np.int64)
+        sub = np.unique(self.vertex_faces[verts].indices)
+        pairs = intersecting_pairs(x, self.faces[sub])
+        return sub[pairs]
+
+    def push(self, x: np.ndarray, pairs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """One response to the crossing face ``pairs``: new positions and the moved vertices."""
+        n = len(x)
+        moved = np.zeros(n, bool)
+        if not len(pairs):
+            return x, moved
+        tri = x[self.faces]
+        normal = cross3(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+        normal /= np.maximum(np.linalg.norm(normal, axis=1, keepdims=True), 1e-15)
+        centre = tri.mean(1)
+        a, b = pairs[:, 0], pairs[:, 1]
+        facing = np.einsum("ij,ij->i", normal[a], normal[b]) < FACING
+        total = np.zeros((n, 3))
+        count = np.zeros(n)
+        for this, other in ((a[facing], b[facing]), (b[facing], a[facing])):
+            corners = self.faces[this]  # (P, 3)
+            nb, cb = normal[other], centre[other]
+            s = np.einsum("pkj,pj->pk", x[corners] - cb[:, None], nb)  # (P, 3)
+            short = np.maximum(self.gap - s, 0.0)
+            # out of the crease: along the sum of the two normals (the valley's opening), which
+            # leaves both tissues; along the other's normal where the sheets are parallel
+            d = normal[this] + nb
+            dn = np.linalg.norm(d, axis=1, keepdims=True)
+            d = np.where(dn > OPENING, d / np.maximum(dn, 1e-12), nb)
+            along = np.maximum(np.einsum("ij,ij->i", d, nb), 0.1)
+            step = np.minimum(0.5 * short / along[:, None], MAX_STEP)
+            np.add.at(total, corners.ravel(), (step[..., None] * d[:, None]).reshape(-1, 3))
+            np.add.at(count, corners.ravel(), (short > 0).ravel().astype(float))
+        out = x.copy()
+        hit = count > 0
+        out[hit] += total[hit] / count[hit, None]
+        moved |= hit
+        fold = np.unique(self.faces[np.r_[a[~facing], b[~facing]]].ravel())
+        if len(fold):
+            mean = (self.adjacency[fold] @ x) / self.degree[fold, None]
+            out[fold] = mean
+            moved[fold] = True
+        return out, moved
+
+
+__all__ = ["SelfContact"]
