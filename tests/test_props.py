@@ -120,6 +120,29 @@ def test_the_track_is_cached_per_motion(motion, track):
         motion, 0, nun.frame_span(motion))
 
 
+def test_the_track_is_cached_on_disk(tmp_path, monkeypatch):
+    """A later process loads the simulation instead of running it again; a damaged cache file
+    is simulated again."""
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    m = still_motion("1-6")
+    nun.clear_cache()
+    first = nun.track_for(m)
+    files = list((tmp_path / "muscletrace").glob("nunchaku-*.npz"))
+    assert len(files) == 1
+    nun.clear_cache()
+    again = nun.track_for(m)
+    assert again is not first
+    for name in ("frames", "stick_a", "stick_b", "chain", "energy", "stretch"):
+        assert np.array_equal(getattr(again, name), getattr(first, name)), name
+    assert again.max_stretch == first.max_stretch and again.seconds == first.seconds
+    assert np.array_equal(again.final.x, first.final.x)
+    files[0].write_bytes(b"not an archive")
+    nun.clear_cache()
+    redone = nun.track_for(m)
+    assert np.array_equal(redone.stick_b, first.stick_b) and redone.seconds != first.seconds
+    nun.clear_cache()
+
+
 # -- per-frame props: meshes and the inspect record ------------------------------------------------
 def test_frame_props_meshes_and_record(motion, track):
     props = frame_props(motion, 40)

@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 import trimesh
 
+from muscletrace.cache import cache_dir
 from muscletrace.mesh import is_closed_oriented
 from muscletrace.skin import RECORD_KEYS, skin_for_frame, skin_record
 from muscletrace.skin.intersections import count_self_intersections, intersecting_pairs
@@ -150,7 +151,7 @@ def test_rest_skin_is_a_closed_outward_manifold(model):
 def test_rest_skin_is_cached_on_disk(model, body):
     from muscletrace.skin import rest
 
-    files = list(rest.cache_dir().glob("rest-skin-coarse-*.npz"))
+    files = list(cache_dir().glob("rest-skin-coarse-*.npz"))
     assert len(files) == 1
     again = rest.rest_skin(body, RES)
     assert np.array_equal(again.vertices, model.rest.vertices)

@@ -28,8 +28,9 @@ SCA 2019: many small substeps rather than many iterations per step):
 
 The run starts from the motion's first frame with stick B hanging still below the hand, settles
 for :data:`PREROLL_SECONDS` with the body held in that pose, then follows the motion. Everything is
-numpy, deterministic for a given motion, and simulated once per motion (cached in memory, keyed
-by a hash of everything the result depends on), so any frame can then be looked up alone.
+numpy, deterministic for a given motion, and simulated once per motion (cached in memory and on
+disk, :mod:`muscletrace.cache`, keyed by a hash of everything the result depends on), so any
+frame can then be looked up alone, in this process or a later one.
 """
 
 from __future__ import annotations
@@ -38,11 +39,14 @@ import hashlib
 import logging
 import time
 from dataclasses import dataclass
+from importlib import resources
+from pathlib import Path
 
 import numpy as np
 
 from ..body.capsules import Capsules, default_capsules, segment_closest
 from ..body.skeleton import Skeleton, default_skeleton, mirror_points
+from ..cache import cache_dir, load_cached, save_cached
 
 log = logging.getLogger(__name__)
 
@@ -475,13 +479,17 @@ def frame_span(motion) -> tuple[int, int]:
 # the per-motion cache
 # ------------------------------------------------------------------------------------------------
 
-def motion_digest(motion, prop: int, frames: tuple[int, int]) -> str:
+def motion_digest(motion, prop: int, frames: tuple[int, int], skeleton=None) -> str:
     """A hash of everything a simulation depends on: the motion's curves over the simulated range
-    (so ``--set`` overrides count), the prop, the frame range and the solver version."""
+    (so ``--set`` overrides count), the prop, the frame range, the solver version, the skeleton
+    and the collision capsules."""
     first, last = frames
     h = hashlib.sha256()
     h.update(repr((SIM_VERSION, SUBSTEPS, PREROLL_SECONDS, motion.fps, first, last,
                    motion.props[prop], motion.interpolation, motion.keys)).encode())
+    skeleton = skeleton or default_skeleton()
+    h.update(np.ascontiguousarray(skeleton.pivots, np.float64).tobytes())
+    h.update(resources.files("muscletrace.body").joinpath("data/capsules.yaml").read_bytes())
     return h.hexdigest()
 
 
@@ -494,13 +502,41 @@ def track_for(motion, prop: int = 0, frame: int | None = None, body=None) -> Nun
     first, last = frame_span(motion)
     if frame is not None:
         first, last = min(first, int(frame)), max(last, int(frame))
-    key = (str(motion.path.resolve()) if motion.path else "", motion_digest(motion, prop,
-                                                                            (first, last)))
+    skeleton = body.skeleton if body is not None else default_skeleton()
+    digest = motion_digest(motion, prop, (first, last), skeleton)
+    key = (str(motion.path.resolve()) if motion.path else "", digest)
     track = _CACHE.get(key)
     if track is None:
-        track = simulate(motion, body, prop, frames=(first, last))
+        path = cache_dir() / f"nunchaku-{digest[:24]}.npz"
+        track = _load_track(path, NunchakuSpec.from_prop(motion.props[prop]))
+        if track is None:
+            track = simulate(motion, body, prop, frames=(first, last))
+            _save_track(path, track)
+        else:
+            log.info("nunchaku simulation loaded from %s", path)
         _CACHE[key] = track
     return track
+
+
+_TRACK_ARRAYS = ("frames", "stick_a", "stick_b", "chain", "energy", "stretch")
+
+
+def _save_track(path: Path, track: NunchakuTrack) -> None:
+    arrays = {k: getattr(track, k) for k in _TRACK_ARRAYS}
+    arrays["max_stretch"] = np.array(track.max_stretch)
+    arrays["seconds"] = np.array(track.seconds)
+    if track.final is not None:
+        arrays["final_x"], arrays["final_v"] = track.final.x, track.final.v
+    save_cached(path, arrays)
+
+
+def _load_track(path: Path, spec: NunchakuSpec) -> NunchakuTrack | None:
+    data = load_cached(path)
+    if data is None or any(k not in data for k in _TRACK_ARRAYS):
+        return None
+    final = NunchakuState(data["final_x"], data["final_v"]) if "final_x" in data else None
+    return NunchakuTrack(spec, *(data[k] for k in _TRACK_ARRAYS), float(data["max_stretch"]),
+                         float(data["seconds"]), final)
 
 
 def clear_cache() -> None:

@@ -255,7 +255,8 @@ class SkinModel:
         return cls._instances[key]
 
     def __init__(self, body, res: str = "default", rest: RestSkin | None = None):
-        from .rest import body_key, cache_dir, load_cached, save_cached
+        from ..cache import cache_dir, load_cached, save_cached
+        from .rest import body_key
 
         self.body = body
         self.res = resolution(res)

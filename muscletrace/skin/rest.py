@@ -39,6 +39,7 @@ import yaml
 from scipy import ndimage, sparse
 
 from ..body.skeleton import mirror_name, mirror_points
+from ..cache import cache_dir, load_cached, save_cached
 from ..errors import UserError
 from ..mesh import is_closed_oriented, signed_volume, vertex_normals
 from .queries import GridSDF
@@ -513,12 +514,6 @@ def build_rest_skin(body, res: str | Resolution = "default") -> RestSkin:
 # ------------------------------------------------------------------------------------------------
 
 
-def cache_dir() -> Path:
-    """``$XDG_CACHE_HOME/muscletrace`` (default ``~/.cache/muscletrace``)."""
-    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
-    return Path(base) / "muscletrace"
-
-
 def body_key(body, *extra) -> str:
     """A hash of everything the skin depends on: bone and rest muscle meshes, the skeleton's
     pivots, the thickness regions, the construction version and ``extra``."""
@@ -538,31 +533,6 @@ def body_key(body, *extra) -> str:
         h.update(repr(model.spec).encode())
     h.update(resources.files("muscletrace.skin").joinpath("data/thickness.yaml").read_bytes())
     return h.hexdigest()[:20]
-
-
-def load_cached(path: Path) -> dict | None:
-    """The arrays of a cache file, or None when it is missing or unreadable."""
-    try:
-        with np.load(path, allow_pickle=False) as data:
-            return {k: data[k] for k in data.files}
-    except (OSError, ValueError, EOFError):
-        return None
-
-
-def save_cached(path: Path, arrays: dict, stale: str | None = None) -> None:
-    """Write a cache file atomically (a failure to write only costs a rebuild next time), and
-    remove the files matching the glob ``stale`` (older versions of it) beside it."""
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-        with open(tmp, "wb") as fh:
-            np.savez(fh, **arrays)
-        os.replace(tmp, path)
-        for old in path.parent.glob(stale) if stale else ():
-            if old != path:
-                old.unlink(missing_ok=True)
-    except OSError as exc:  # pragma: no cover - read-only cache
-        log.warning("could not write the skin cache %s: %s", path, exc)
 
 
 def rest_skin(body, res: str | Resolution = "default") -> RestSkin:
