@@ -31,10 +31,15 @@ RES = "coarse"
 
 @pytest.fixture(scope="module", autouse=True)
 def skin_cache(tmp_path_factory):
-    """A private cache folder for this module (the first test builds, the others reuse)."""
+    """A private cache folder for this module (the first test builds, the others reuse), and no
+    skin model kept from other modules in this process."""
+    from muscletrace.skin.film import SkinModel
+
     mp = pytest.MonkeyPatch()
     mp.setenv("XDG_CACHE_HOME", str(tmp_path_factory.mktemp("cache")))
+    SkinModel._instances.clear()
     yield
+    SkinModel._instances.clear()
     mp.undo()
 
 

@@ -7,7 +7,7 @@ outward-oriented surface, so two of its sheets in contact face each other, and e
 the outer side of the other. Per round:
 
 1. *Broad phase*: pairs of vertices nearer than a little more than the longest edge (a k-d
-   tree) that are far apart on the rest skin: those are distinct sheets come together. Two
+   tree) that were much further apart on the rest skin: those are distinct sheets come together. Two
    crossing triangles always have such a pair of corners, since the crossing point is within an
    edge of a corner of each.
 2. *Narrow phase*: the faces round those vertices are tested exactly for crossing
@@ -45,6 +45,9 @@ OPENING = 0.3
 
 #: the longest move (m) of a vertex in one round
 MAX_STEP = 0.01
+
+#: two vertices are on different sheets when they are this many times nearer than on the rest skin
+CLOSING = 2.0
 
 #: crossing faces whose normals make a cosine below this face each other (two sheets in contact)
 FACING = -0.2
@@ -89,7 +92,10 @@ class SelfContact:
         if not len(pairs):
             return np.zeros(0, np.int64)
         far = np.linalg.norm(self.rest[pairs[:, 0]] - self.rest[pairs[:, 1]], axis=1)
-        pairs = pairs[far > self.same_sheet]
+        now = np.linalg.norm(x[pairs[:, 0]] - x[pairs[:, 1]], axis=1)
+        # neighbours on one sheet are about as far apart as on the rest skin; two sheets come
+        # together from much further apart
+        pairs = pairs[far > np.maximum(CLOSING * now, self.same_sheet)]
         return np.unique(pairs.ravel())
 
     def crossing(self, x: np.ndarray) -> np.ndarray:
