@@ -66,12 +66,7 @@ def main() -> None:
                               "props": [{"nunchaku": {"hand": "right"}}]}, "still.yaml")
     spec = nun.NunchakuSpec()
     anchor = nun.simulate(still, frames=(1, 2)).stick_a[0, 0]
-    out = np.array([0.0, 0.0, 1.0])
-    n = spec.links
-    x = np.concatenate([anchor + out * spec.pitch * np.arange(1, n + 1)[:, None],
-                        [anchor + out * (spec.chain_length + spec.stick_length / 2),
-                         anchor + out * (spec.chain_length + spec.stick_length)]])
-    swing = nun.simulate(still, initial=nun.NunchakuState(x, np.zeros_like(x)))
+    swing = nun.simulate(still, initial=nun.straight_state(spec, anchor, [0.0, 0.0, 1.0]))
     e = swing.energy
     print(f"hand still, free stick released from horizontal (48 frames): energy "
           f"{e[0]:.4f} -> {e[-1]:.4f} J, largest rise over a frame {100 * (e[1:] / e[:-1]).max() - 100:+.3f} %, "

@@ -11,6 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
+from scipy import sparse
 
 
 @dataclass
@@ -314,3 +315,33 @@ def capped_grid_faces(rings: int, around: int) -> np.ndarray:
         np.stack([a, b, c], -1).reshape(-1, 3), np.stack([a, c, d], -1).reshape(-1, 3),
         np.stack([np.zeros(m, int), 1 + (jj + 1) % m, 1 + jj], -1),
         np.stack([last + jj, last + (jj + 1) % m, np.full(m, rings * m + 1)], -1)])
+
+
+def torus_grid_faces(rings: int, around: int) -> np.ndarray:
+    """Faces of a grid closed in both directions (a torus, or a closed tube): ``rings`` rings of
+    ``around`` vertices, ring i's vertex j at ``i * around + j``, the last ring joined to the
+    first. Quads split along (a, c); all (a, b, c) triangles first, then all (a, c, d)."""
+    m = around
+    i = np.arange(rings)[:, None]
+    j = np.arange(m)[None, :]
+    a = i * m + j
+    b = i * m + (j + 1) % m
+    c = ((i + 1) % rings) * m + (j + 1) % m
+    d = ((i + 1) % rings) * m + j
+    return np.concatenate([np.stack([a, b, c], -1).reshape(-1, 3),
+                           np.stack([a, c, d], -1).reshape(-1, 3)])
+
+
+def edges_of(faces: np.ndarray) -> np.ndarray:
+    """Unique undirected edges (E, 2), smaller index first."""
+    e = np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]])
+    return np.unique(np.sort(e, axis=1), axis=0)
+
+
+def vertex_adjacency(faces: np.ndarray, n_vertices: int) -> sparse.csr_matrix:
+    """The symmetric vertex adjacency (N, N) of a triangle mesh: 1.0 where two vertices share an
+    edge, else 0."""
+    e = np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]])
+    a = sparse.coo_matrix((np.ones(len(e)), (e[:, 0], e[:, 1])),
+                          shape=(n_vertices, n_vertices)).tocsr()
+    return ((a + a.T) > 0).astype(float).tocsr()

@@ -93,12 +93,7 @@ def test_with_the_hand_still_the_free_stick_never_gains_energy():
     motion = still_motion()
     spec = nun.NunchakuSpec()
     anchor = nun.simulate(motion, frames=(1, 2)).stick_a[0, 0]
-    out = np.array([0.0, 0.0, 1.0])
-    n = spec.links
-    x = np.concatenate([anchor + out * spec.pitch * np.arange(1, n + 1)[:, None],
-                        [anchor + out * (spec.chain_length + spec.stick_length / 2),
-                         anchor + out * (spec.chain_length + spec.stick_length)]])
-    track = nun.simulate(motion, initial=nun.NunchakuState(x, np.zeros_like(x)))
+    track = nun.simulate(motion, initial=nun.straight_state(spec, anchor, [0.0, 0.0, 1.0]))
     e = track.energy
     assert np.all(e[1:] <= 1.05 * e[:-1]), np.max(e[1:] / e[:-1])
     assert e[-1] < e[0]  # damping and contacts take energy out

@@ -41,7 +41,7 @@ import numpy as np
 import yaml
 
 from ..errors import UserError
-from ..mesh import Mesh, capped_grid_faces
+from ..mesh import Mesh, capped_grid_faces, torus_grid_faces
 from ..yamlsource import Document, KeyPath, is_finite_number, parse_yaml
 from .skeleton import default_skeleton, euler_xyz, mirror_name, mirror_points
 
@@ -295,17 +295,7 @@ def tube_mesh(path: np.ndarray, radius: np.ndarray, width: np.ndarray | None = N
     body = section(centre, ab[:, 0], ab[:, 1], bend_u, uax, vax, np.ones(len(centre)))
     m = around
     if closed:
-        verts = body.reshape(-1, 3)
-        nr = len(centre)
-        i = np.arange(nr)[:, None]
-        j = np.arange(m)[None, :]
-        a = i * m + j
-        b = i * m + (j + 1) % m
-        c = ((i + 1) % nr) * m + (j + 1) % m
-        d = ((i + 1) % nr) * m + j
-        faces = np.concatenate([np.stack([a, b, c], -1).reshape(-1, 3),
-                                np.stack([a, c, d], -1).reshape(-1, 3)])
-        return verts, faces
+        return body.reshape(-1, 3), torus_grid_faces(len(centre), m)
 
     def dome(end: int, sign: float, length_spec: float | None) -> tuple[np.ndarray, np.ndarray]:
         a0, b0 = ab[end]

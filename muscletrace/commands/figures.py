@@ -11,9 +11,9 @@ labelled sheet (METHOD.md §1.7):
 
 These are the ``anatomy`` look; the same sheets in the other looks are ``<figure>_skin.png`` and
 ``<figure>_xray.png``. A figure's camera is the scene's, with the figure's own azimuth, elevation
-and (for the arm) ``camera.focus`` (see :mod:`muscletrace.render.config`). A sheet that cannot be made
-(a failed render) is reported at the end, the others are still written, and the command exits 1; it exits 0 when every sheet was written and 2 on a usage error found before
-rendering. The rendered EXR frames are kept under ``OUTDIR/frames/`` with ``--keep-frames``.
+and (for the arm) ``camera.focus`` (see :mod:`muscletrace.render.config`). A sheet that cannot
+be made (a failed render) is reported at the end, the others are still written, and the command
+exits 1; it exits 0 when every sheet was written and 2 on a usage error found before rendering. The rendered EXR frames are kept under ``OUTDIR/frames/`` with ``--keep-frames``.
 """
 
 from __future__ import annotations

@@ -15,6 +15,7 @@ from tqdm import tqdm
 
 from ..frame import Body, Frame, evaluate
 from ..props import props_record
+from ..report import metres, significant
 from ..skin import skin_record
 from .common import (
     add_frames_argument,
@@ -41,16 +42,6 @@ def register(sub) -> None:
     p.set_defaults(func=run)
 
 
-def _round(x: float, digits: int = 6) -> float:
-    """``digits`` significant digits (volumes, scales)."""
-    return float(f"{x:.{digits}g}")
-
-
-def _metres(x: float) -> float:
-    """Positions and lengths to the micrometre (and no negative zero)."""
-    return round(float(x), 6) + 0.0
-
-
 def frame_record(frame: Frame, body: Body) -> dict:
     """The pinned JSON object for one frame."""
     muscles = {}
@@ -58,20 +49,21 @@ def frame_record(frame: Frame, body: Body) -> dict:
         mesh = st.mesh
         watertight = bool(body.muscle_closed(name) and mesh.vertices.size
                           and bool((abs(mesh.vertices) < 1e3).all()))
-        rec = {"shape": st.shape, "k": _round(st.k), "rest_length": _metres(st.rest_length),
-               "length": _metres(st.length), "belly_rest_length": _metres(st.belly_rest_length),
-               "belly_length": _metres(st.belly_length), "radius_scale": _round(st.radius_scale),
-               "rest_volume": _round(st.rest_volume), "volume": _round(st.volume),
+        rec = {"shape": st.shape, "k": significant(st.k), "rest_length": metres(st.rest_length),
+               "length": metres(st.length), "belly_rest_length": metres(st.belly_rest_length),
+               "belly_length": metres(st.belly_length),
+               "radius_scale": significant(st.radius_scale),
+               "rest_volume": significant(st.rest_volume), "volume": significant(st.volume),
                "vertices": int(len(mesh.vertices)), "faces": int(len(mesh.faces)),
-               "watertight": watertight, "volume_correction": _round(st.volume_correction)}
+               "watertight": watertight, "volume_correction": significant(st.volume_correction)}
         if st.heads:
-            rec["heads"] = {h: {"length": _metres(d["length"]),
-                                "belly_length": _metres(d["belly_length"]),
-                                "radius_scale": _round(d["radius_scale"])}
+            rec["heads"] = {h: {"length": metres(d["length"]),
+                                "belly_length": metres(d["belly_length"]),
+                                "radius_scale": significant(d["radius_scale"])}
                             for h, d in st.heads.items()}
         muscles[name] = rec
-    record = {"frame": frame.frame, "time": _round(frame.time),
-              "joints": {j: {"position": [_metres(c) for c in p]}
+    record = {"frame": frame.frame, "time": significant(frame.time),
+              "joints": {j: {"position": [metres(c) for c in p]}
                          for j, p in frame.joints.items()},
               "muscles": muscles}
     if frame.skin_stats is not None:
@@ -116,8 +108,8 @@ def _table(rec: dict, out) -> None:
         out.write(f"  skin: {s['vertices']} vertices, {s['faces']} faces, "
                   f"{'watertight' if s['watertight'] else 'NOT watertight'}, area {s['area']:.4f} "
                   f"m^2, distance to tissue mean {s['mean_distance'] * 1e3:.2f} mm, max "
-                  f"{s['max_distance'] * 1e3:.2f} mm, deepest inside {s['max_penetration'] * 1e3:.2f}"
-                  f" mm, {s['self_intersections']} self-intersecting face pairs, energy "
+                  f"{s['max_distance'] * 1e3:.2f} mm, deepest inside "
+                  f"{s['max_penetration'] * 1e3:.2f} mm, {s['self_intersections']} self-intersecting face pairs, energy "
                   f"{s['energy']:.5g} after {s['iterations']} iterations\n")
 
 

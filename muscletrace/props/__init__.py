@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..mesh import Mesh
+from ..report import point
 from .meshes import chain_mesh, stick_mesh
 from .nunchaku import NunchakuTrack, simulate, track_for
 
@@ -61,14 +62,10 @@ def frame_props(motion, frame: int, body=None) -> dict:
     return out
 
 
-def _point(p: np.ndarray) -> list[float]:
-    return [round(float(c), 6) + 0.0 for c in p]
-
-
 def props_record(frame) -> dict:
     """``{"nunchaku": {"stick_a": [[x, y, z], [x, y, z]], "stick_b": [...]}}`` for a frame
     (metres, world; each stick's chain end first); ``{}`` when the motion has no props."""
-    return {name: {"stick_a": [_point(p) for p in pose.stick_a],
-                   "stick_b": [_point(p) for p in pose.stick_b]}
+    return {name: {"stick_a": [point(p) for p in pose.stick_a],
+                   "stick_b": [point(p) for p in pose.stick_b]}
             for name, pose in (getattr(frame, "props", {}) or {}).items()
             if isinstance(pose, NunchakuPose)}

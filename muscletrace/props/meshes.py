@@ -13,7 +13,7 @@ from functools import cache
 
 import numpy as np
 
-from ..mesh import Mesh, capped_grid_faces
+from ..mesh import Mesh, capped_grid_faces, torus_grid_faces
 
 #: samples around a stick's circumference, along a link's ring and round a link's wire
 STICK_AROUND = 24
@@ -75,15 +75,7 @@ def link_template(pitch: float, wire: float) -> Mesh:
     ring = (centre[:, None] + wire * (np.cos(phi)[None, :, None] * normal[:, None]
                                       + np.sin(phi)[None, :, None] * binormal[:, None]))
     verts = ring.reshape(-1, 3)
-    n, m = len(centre), LINK_AROUND
-    i = np.arange(n)[:, None]
-    j = np.arange(m)[None, :]
-    a = i * m + j
-    b = i * m + (j + 1) % m
-    c = ((i + 1) % n) * m + (j + 1) % m
-    d = ((i + 1) % n) * m + j
-    faces = np.concatenate([np.stack([a, b, c], -1).reshape(-1, 3),
-                            np.stack([a, c, d], -1).reshape(-1, 3)])
+    faces = torus_grid_faces(len(centre), LINK_AROUND)
     mesh = Mesh(verts, faces)
     if mesh.volume < 0:
         mesh = Mesh(verts, np.ascontiguousarray(faces[:, ::-1]))

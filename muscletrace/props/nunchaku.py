@@ -39,6 +39,7 @@ import hashlib
 import logging
 import time
 from dataclasses import dataclass
+from functools import cache
 from importlib import resources
 from pathlib import Path
 
@@ -370,15 +371,21 @@ def hand_path(skeleton: Skeleton, capsules: Capsules, spec: NunchakuSpec,
     return HandPath(np.concatenate(sticks), np.concatenate(caps_a), np.concatenate(caps_b))
 
 
+def straight_state(spec: NunchakuSpec, anchor: np.ndarray,
+                   direction: np.ndarray) -> NunchakuState:
+    """The chain and stick B in a straight line from ``anchor`` along the unit ``direction``, at
+    rest."""
+    direction = np.asarray(direction, float)
+    joints = anchor + direction * spec.pitch * np.arange(1, spec.links + 1)[:, None]
+    end = joints[-1]
+    x = np.concatenate([joints, [end + direction * spec.stick_length / 2,
+                                 end + direction * spec.stick_length]])
+    return NunchakuState(x, np.zeros_like(x))
+
+
 def hanging_state(spec: NunchakuSpec, anchor: np.ndarray) -> NunchakuState:
     """The chain and stick B hanging straight down from ``anchor``, at rest."""
-    n = spec.links
-    down = np.array([0.0, -1.0, 0.0])
-    joints = anchor + down * spec.pitch * np.arange(1, n + 1)[:, None]
-    end = joints[-1]
-    x = np.concatenate([joints, [end + down * spec.stick_length / 2,
-                                 end + down * spec.stick_length]])
-    return NunchakuState(x, np.zeros_like(x))
+    return straight_state(spec, anchor, np.array([0.0, -1.0, 0.0]))
 
 
 def run(spec: NunchakuSpec, path: HandPath, capsules: Capsules, substeps: int, fps: float,
@@ -489,8 +496,14 @@ def motion_digest(motion, prop: int, frames: tuple[int, int], skeleton=None) -> 
                    motion.props[prop], motion.interpolation, motion.keys)).encode())
     skeleton = skeleton or default_skeleton()
     h.update(np.ascontiguousarray(skeleton.pivots, np.float64).tobytes())
-    h.update(resources.files("muscletrace.body").joinpath("data/capsules.yaml").read_bytes())
+    h.update(_capsules_data())
     return h.hexdigest()
+
+
+@cache
+def _capsules_data() -> bytes:
+    """The collision capsules' data file (read once: the digest is taken every frame)."""
+    return resources.files("muscletrace.body").joinpath("data/capsules.yaml").read_bytes()
 
 
 _CACHE: dict[tuple[str, str], NunchakuTrack] = {}

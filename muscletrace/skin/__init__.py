@@ -21,6 +21,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..mesh import Mesh, is_closed_oriented
+from ..report import metres, significant
 
 #: the pinned keys of the per-frame ``"skin"`` record, in order
 RECORD_KEYS = ("vertices", "faces", "watertight", "area", "mean_distance", "max_distance",
@@ -47,33 +48,34 @@ def frame_stats(model, result, frame, exact: bool = True) -> dict:
     x, faces = result.vertices, result.faces
     mesh = Mesh(x, faces)
     finite = bool(np.isfinite(x).all())
-    stats = {
+    if exact:
+        tissue = [(m.vertices, m.faces) for m in frame.bones.values()]
+        tissue += [(st.mesh.vertices, st.mesh.faces) for st in frame.muscle_states.values()]
+        # exact (unbounded) distances to the real meshes: the bound queries saturate far out
+        distance = unsigned_distance(x, tissue, limit=1.0, k=8)
+        penetration = float(inside_depth(x, tissue).max())
+        crossings = count_self_intersections(x, faces)
+    else:
+        distance = result.distance
+        penetration = float(max(0.0, -np.min(result.distance)))
+        crossings = -1
+    return {
         "vertices": int(len(x)),
         "faces": int(len(faces)),
-        "watertight": bool(model.closed and finite and is_closed_oriented(faces)
-                           and mesh.volume > 0),
+        # the model's fixed topology is checked once (``model.closed``)
+        "watertight": bool((model.closed if faces is model.faces else is_closed_oriented(faces))
+                           and finite and mesh.volume > 0),
         "area": float(mesh.area),
-        "mean_distance": float(np.mean(result.distance)),
-        "max_distance": float(np.max(result.distance)),
+        "mean_distance": float(np.mean(distance)),
+        "max_distance": float(np.max(distance)),
         "energy": float(result.energy),
         "iterations": int(result.iterations),
         "initial_energy": float(result.initial_energy),
         "energy_curvature": float(result.energy_curvature),
         "energy_distance": float(result.energy_distance),
+        "max_penetration": penetration,
+        "self_intersections": crossings,
     }
-    if exact:
-        tissue = [(m.vertices, m.faces) for m in frame.bones.values()]
-        tissue += [(st.mesh.vertices, st.mesh.faces) for st in frame.muscle_states.values()]
-        # exact (unbounded) distances to the real meshes: the bound queries saturate far out
-        d = unsigned_distance(x, tissue, limit=1.0, k=8)
-        stats["mean_distance"] = float(d.mean())
-        stats["max_distance"] = float(d.max())
-        stats["max_penetration"] = float(inside_depth(x, tissue).max())
-        stats["self_intersections"] = count_self_intersections(x, faces)
-    else:
-        stats["max_penetration"] = float(max(0.0, -np.min(result.distance)))
-        stats["self_intersections"] = -1
-    return stats
 
 
 def skin_for_frame(body, frame, settings=None, resolution: str = "default",
@@ -113,14 +115,6 @@ def skin_for_frame(body, frame, settings=None, resolution: str = "default",
     return result.mesh, frame_stats(model, result, frame, exact=stats)
 
 
-def _round(x: float, digits: int = 6) -> float:
-    return float(f"{x:.{digits}g}")
-
-
-def _metres(x: float) -> float:
-    return round(float(x), 6) + 0.0
-
-
 def skin_record(stats: dict) -> dict:
     """The pinned ``"skin"`` object of ``inspect --json`` from :func:`skin_for_frame`'s stats:
     lengths to the micrometre, area and energy to 6 significant digits."""
@@ -128,12 +122,12 @@ def skin_record(stats: dict) -> dict:
         "vertices": int(stats["vertices"]),
         "faces": int(stats["faces"]),
         "watertight": bool(stats["watertight"]),
-        "area": _round(stats["area"]),
-        "mean_distance": _metres(stats["mean_distance"]),
-        "max_distance": _metres(stats["max_distance"]),
-        "max_penetration": _metres(stats["max_penetration"]),
+        "area": significant(stats["area"]),
+        "mean_distance": metres(stats["mean_distance"]),
+        "max_distance": metres(stats["max_distance"]),
+        "max_penetration": metres(stats["max_penetration"]),
         "self_intersections": int(stats["self_intersections"]),
-        "energy": _round(stats["energy"]),
+        "energy": significant(stats["energy"]),
         "iterations": int(stats["iterations"]),
     }
 

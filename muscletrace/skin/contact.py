@@ -30,7 +30,7 @@ import numpy as np
 from scipy import sparse
 from scipy.spatial import cKDTree
 
-from ..mesh import cross3
+from ..mesh import cross3, edges_of
 from .intersections import intersecting_pairs
 
 #: the broad phase looks this many times the longest edge (at the 99th percentile) around a vertex
@@ -62,15 +62,17 @@ class SelfContact:
         The rest skin.
     gap
         The separation (m) kept between two sheets in contact.
+    adjacency
+        The skin's vertex adjacency (:func:`muscletrace.mesh.vertex_adjacency`).
     """
 
-    def __init__(self, rest_vertices: np.ndarray, faces: np.ndarray, gap: float):
+    def __init__(self, rest_vertices: np.ndarray, faces: np.ndarray, gap: float,
+                 adjacency: sparse.csr_matrix):
         self.rest = np.asarray(rest_vertices, float)
         self.faces = np.asarray(faces, np.int64)
         self.gap = float(gap)
         n = len(self.rest)
-        e = np.concatenate([self.faces[:, [0, 1]], self.faces[:, [1, 2]], self.faces[:, [2, 0]]])
-        self.edges = np.unique(np.sort(e, axis=1), axis=0)
+        self.edges = edges_of(self.faces)
         self.same_sheet = SAME_SHEET * float(np.mean(np.linalg.norm(
             self.rest[self.edges[:, 0]] - self.rest[self.edges[:, 1]], axis=1)))
         rows = self.faces.ravel()
@@ -78,10 +80,7 @@ class SelfContact:
         #: vertex -> incident faces (CSR)
         self.vertex_faces = sparse.csr_matrix((np.ones(len(rows), bool), (rows, cols)),
                                               shape=(n, len(self.faces)))
-        adj = sparse.coo_matrix((np.ones(2 * len(self.edges)),
-                                 (np.r_[self.edges[:, 0], self.edges[:, 1]],
-                                  np.r_[self.edges[:, 1], self.edges[:, 0]])), shape=(n, n))
-        self.adjacency = adj.tocsr()
+        self.adjacency = adjacency
         self.degree = np.asarray(self.adjacency.sum(1)).ravel()
 
     def near_vertices(self, x: np.ndarray) -> np.ndarray:
@@ -111,19 +110,21 @@ class SelfContact:
     def push(self, x: np.ndarray, pairs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """One response to the crossing face ``pairs``: new positions and the moved vertices."""
         n = len(x)
-        moved = np.zeros(n, bool)
         if not len(pairs):
-            return x, moved
-        tri = x[self.faces]
+            return x, np.zeros(n, bool)
+        # unit normals and centres of the faces in the pairs only (indexed like ``pairs``)
+        used, local = np.unique(pairs, return_inverse=True)
+        local = local.reshape(pairs.shape)
+        tri = x[self.faces[used]]
         normal = cross3(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
         normal /= np.maximum(np.linalg.norm(normal, axis=1, keepdims=True), 1e-15)
         centre = tri.mean(1)
-        a, b = pairs[:, 0], pairs[:, 1]
+        a, b = local[:, 0], local[:, 1]
         facing = np.einsum("ij,ij->i", normal[a], normal[b]) < FACING
         total = np.zeros((n, 3))
         count = np.zeros(n)
         for this, other in ((a[facing], b[facing]), (b[facing], a[facing])):
-            corners = self.faces[this]  # (P, 3)
+            corners = self.faces[used[this]]  # (P, 3)
             nb, cb = normal[other], centre[other]
             s = np.einsum("pkj,pj->pk", x[corners] - cb[:, None], nb)  # (P, 3)
             short = np.maximum(self.gap - s, 0.0)
@@ -137,10 +138,9 @@ class SelfContact:
             np.add.at(total, corners.ravel(), (step[..., None] * d[:, None]).reshape(-1, 3))
             np.add.at(count, corners.ravel(), (short > 0).ravel().astype(float))
         out = x.copy()
-        hit = count > 0
-        out[hit] += total[hit] / count[hit, None]
-        moved |= hit
-        fold = np.unique(self.faces[np.r_[a[~facing], b[~facing]]].ravel())
+        moved = count > 0
+        out[moved] += total[moved] / count[moved, None]
+        fold = np.unique(self.faces[used[np.r_[a[~facing], b[~facing]]]].ravel())
         if len(fold):
             mean = (self.adjacency[fold] @ x) / self.degree[fold, None]
             out[fold] = mean

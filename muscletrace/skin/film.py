@@ -56,7 +56,7 @@ import numpy as np
 from scipy import sparse
 from scipy.sparse import linalg as sla
 
-from ..mesh import Mesh, cross3, is_closed_oriented
+from ..mesh import Mesh, cross3, is_closed_oriented, vertex_adjacency
 from .contact import SelfContact
 from .queries import KIND_BONE, KIND_SHEET, KIND_TUBE, Binding, TissueModel, candidate_pairs
 from .rest import RestSkin, resolution, rest_skin
@@ -106,13 +106,11 @@ BINDING_POSES = (
     {"shoulder_r.abduction": 0, "shoulder_l.abduction": 0},
 )
 
-#: a primitive is bound to a vertex when it comes within this distance of the vertex's nearest
-#: primitive in some binding pose
-BIND_MARGIN = 0.008
-
-#: a fan's sheet points are bound this much further out: a thick fan (gluteus, pectoralis) slides
-#: and thickens under the skin (with k), so the sheet point nearest a vertex changes with the pose
-SHEET_MARGIN = 0.035
+#: a primitive is bound to a vertex when it comes within this distance (m, by primitive kind) of
+#: the vertex's nearest primitive in some binding pose: muscle tubes 8 mm; bone nodes 3 cm; a
+#: fan's sheet points 3.5 cm, since a thick fan (gluteus, pectoralis) slides and thickens under
+#: the skin (with k), so the sheet point nearest a vertex changes with the pose
+BIND_MARGIN = {KIND_BONE: 0.03, KIND_TUBE: 0.008, KIND_SHEET: 0.035}
 
 #: ... or when it comes within this distance of the vertex at all (creases: the other limb's
 #: tissue must be seen by the whole crease, not only by the vertices deepest inside it)
@@ -264,6 +262,7 @@ class SkinModel:
         self.faces = self.rest.faces
         v0 = self.rest.vertices
         n = len(v0)
+        self.adjacency = vertex_adjacency(self.faces, n)
         key = body_key(body, self.res, "binding", BINDING_VERSION, len(v0), float(v0.sum()))
         path = cache_dir() / f"skin-binding-{self.res.name}-{key}.npz"
         data = load_cached(path)
@@ -306,10 +305,6 @@ class SkinModel:
         self.laplacian = cotangent_laplacian(v0, self.faces)
         self.areas = vertex_areas(v0, self.faces)
         self.mass = self.areas / REFERENCE_LENGTH**2
-        e = np.concatenate([self.faces[:, [0, 1]], self.faces[:, [1, 2]], self.faces[:, [2, 0]]])
-        self.adjacency = sparse.coo_matrix((np.ones(len(e)), (e[:, 0], e[:, 1])),
-                                           shape=(n, n)).tocsr()
-        self.adjacency = ((self.adjacency + self.adjacency.T) > 0).astype(float).tocsr()
         self.order = _nested_dissection(self.adjacency, v0)
         self.inverse_order = np.argsort(self.order)
         self._factors: dict = {}
@@ -319,7 +314,7 @@ class SkinModel:
         #: triangle edges of the two sheets do not cross between their vertices)
         self.gap = 0.0005 + float(edge) ** 2 / (8 * 0.03)
         self.closed = is_closed_oriented(self.faces)
-        self.contact = SelfContact(v0, self.faces, self.gap)
+        self.contact = SelfContact(v0, self.faces, self.gap, self.adjacency)
 
     # -- construction -----------------------------------------------------------------------
     def _muscle_vertices(self, frame) -> np.ndarray:
@@ -346,11 +341,7 @@ class SkinModel:
         edge = np.mean(np.linalg.norm(v0[self.rest.faces[:, 0]] - v0[self.rest.faces[:, 1]],
                                       axis=1))
         steps = int(np.clip((0.03 / edge) ** 2, 2, 60))
-        e = np.concatenate([self.rest.faces[:, [0, 1]], self.rest.faces[:, [1, 2]],
-                            self.rest.faces[:, [2, 0]]])
-        adj = sparse.coo_matrix((np.ones(len(e)), (e[:, 0], e[:, 1])),
-                                shape=(len(v0),) * 2).tocsr()
-        adj = ((adj + adj.T) > 0).astype(float)
+        adj = self.adjacency
         deg = np.asarray(adj.sum(1)).ravel()
         for _ in range(steps):
             w = 0.5 * w + 0.5 * (adj @ w) / deg[:, None]
@@ -377,7 +368,7 @@ class SkinModel:
 
     def _bind(self, v0: np.ndarray) -> Binding:
         """Pairs (vertex, primitive) that can be the nearest tissue of a vertex: those within
-        :data:`BIND_MARGIN` of the nearest one in any of :data:`BINDING_POSES`, and, for tissue
+        :data:`BIND_MARGIN` (by kind) of the nearest one in any of :data:`BINDING_POSES`, and, for tissue
         the vertex does not lie over in the bind pose, any within :data:`BIND_REACH`.
 
         A vertex's *own* tissue is the muscles and bone nodes it is bound to in the bind pose
@@ -397,8 +388,8 @@ class SkinModel:
             d, _ = tm.pairs(pose, x[pv], pk, pp)
             dmin = np.full(len(x), np.inf)
             np.minimum.at(dmin, pv, d)
-            keep = ((d < dmin[pv] + BIND_MARGIN) | ((pk == KIND_BONE) & (d < dmin[pv] + 0.03))
-                    | ((pk == KIND_SHEET) & (d < dmin[pv] + SHEET_MARGIN)))
+            margin = np.array([BIND_MARGIN[k] for k in (KIND_BONE, KIND_TUBE, KIND_SHEET)])
+            keep = d < dmin[pv] + margin[pk]
             key = pv.astype(np.int64) * 4096 + tm.entity(pk, pp)
             if own_keys is None:
                 nearest_bone = np.arange(len(v0)) * 4096 + self.weight_nodes[:, 0]

@@ -28,11 +28,9 @@ from __future__ import annotations
 
 import hashlib
 import logging
-import os
 from dataclasses import dataclass
 from functools import cache
 from importlib import resources
-from pathlib import Path
 
 import numpy as np
 import yaml
@@ -41,7 +39,7 @@ from scipy import ndimage, sparse
 from ..body.skeleton import mirror_name, mirror_points
 from ..cache import cache_dir, load_cached, save_cached
 from ..errors import UserError
-from ..mesh import is_closed_oriented, signed_volume, vertex_normals
+from ..mesh import edges_of, is_closed_oriented, signed_volume, vertex_normals
 from .queries import GridSDF
 
 log = logging.getLogger(__name__)
@@ -212,12 +210,6 @@ def thickness_factor(points: np.ndarray, skeleton, rotations: np.ndarray,
 # ------------------------------------------------------------------------------------------------
 # mesh utilities
 # ------------------------------------------------------------------------------------------------
-
-
-def edges_of(faces: np.ndarray) -> np.ndarray:
-    """Unique undirected edges (E, 2), smaller index first."""
-    e = np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]])
-    return np.unique(np.sort(e, axis=1), axis=0)
 
 
 def largest_component(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -551,6 +543,6 @@ def rest_skin(body, res: str | Resolution = "default") -> RestSkin:
 
 
 __all__ = ["BIND_POSE", "CLOSING_RADIUS", "REFERENCE_THICKNESS", "RESOLUTIONS", "Resolution",
-           "RestSkin", "bind_values", "body_key", "build_rest_skin", "cache_dir",
+           "RestSkin", "bind_values", "body_key", "build_rest_skin",
            "delaunay_flips", "largest_component", "relax_on_field", "rest_skin",
            "thickness_factor", "thickness_regions"]
