@@ -7,11 +7,16 @@
 #           lobes, 16 frames per figure eight), the held stick pointing out along its path, so the
 #           free stick whips round in diagonal loops left and right of the body; the trunk turns
 #           with every pass and the weight shifts from foot to foot;
-#   80-102  an over-the-shoulder swing: the fist rises past the right shoulder and the free stick
-#           flies over it and falls down the back;
-#   102-128 it comes to rest there, the chain over the shoulder, the held stick up beside the head.
-# The keys were solved with the feet planted (the legs take the weight shift) and the right arm
-# reaching its fist targets; every 2 frames during the swings.
+#   80-93   an over-the-shoulder swing: the fist drops low in front, then drives up past the right
+#           shoulder and stops beside the neck; the free stick flies up over the shoulder (89-92)
+#           and falls down the back (92-97), the chain over the trapezius;
+#   97-102  the elbow comes down and in; the free stick swings out along the back of the shoulder
+#           and at frame 102, touching the back of the upper arm, is caught there (the prop's
+#           `catch`: from then on it rides with the upper arm);
+#   102-128 the trunk settles back into the stance, the nunchaku held at the shoulder.
+# Frames 1-80 were solved with the feet planted (the legs take the weight shift) and the right arm
+# reaching its fist targets, every 2 frames during the swings; the shoulder swing's end pose by
+# the same solver (the ferrule of the held stick at the neck, the stick pointing up and back).
 muscletrace: 1
 name: nunchaku
 fps: 24
@@ -779,89 +784,110 @@ keys:
       ankle_l: {dorsiflexion: 21.9, inversion: 6.6}
   - frame: 84
     pose:
-      root: {translation: [0.000, -0.060, 0.000], rotation: [0, 11, 0]}
-      lumbar: {flexion: 1, rotation: -3.5}
-      thorax: {flexion: 2, rotation: -2.5}
-      neck: {flexion: 4, rotation: 0}
-      head: {flexion: 6, rotation: 4}
+      root: {translation: [0.029, -0.060, -0.008], rotation: [0, 9.4, 0]}
+      lumbar: {flexion: 5, rotation: -4.9}
+      thorax: {flexion: 4, rotation: -3.5}
+      neck: {flexion: 4, rotation: 2.4}
+      head: {flexion: 6, rotation: 5.6}
       clavicle_r: {elevation: 5, protraction: 10}
       clavicle_l: {protraction: -5}
-      shoulder_r: {flexion: 70.4, abduction: 1.8, rotation: -4.6}
+      shoulder_r: {flexion: 25, abduction: 5, rotation: 0}
       shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
-      elbow_r: {flexion: 115.6, pronation: -55.9}
+      elbow_r: {flexion: 40, pronation: -60}
       elbow_l: {flexion: 105, pronation: -60}
-      wrist_r: {flexion: 14.9, deviation: -35, grip: 1}
+      wrist_r: {flexion: 0, deviation: -20, grip: 1}
       wrist_l: {grip: 1}
-      hip_r: {flexion: 25.1, abduction: 12.6, rotation: -17.3}
-      hip_l: {flexion: 11.2, abduction: 15.4, rotation: -26.2}
-      knee_r: {flexion: 37.2}
-      knee_l: {flexion: 37.2}
-      ankle_r: {dorsiflexion: 9.6, inversion: 3.6}
-      ankle_l: {dorsiflexion: 20.3, inversion: 8.5}
-  - frame: 88
+      hip_r: {flexion: 25, abduction: 13.6, rotation: -15}
+      hip_l: {flexion: 11.2, abduction: 13.9, rotation: -28.3}
+      knee_r: {flexion: 35.3}
+      knee_l: {flexion: 38.4}
+      ankle_r: {dorsiflexion: 7.5, inversion: 5.5}
+      ankle_l: {dorsiflexion: 21.9, inversion: 6.6}
+  - frame: 89
     pose:
-      root: {translation: [0.000, -0.060, 0.000], rotation: [0, 10.2, 0]}
-      lumbar: {flexion: -1, rotation: -4.2}
-      thorax: {flexion: 1, rotation: -3}
-      neck: {flexion: 4, rotation: 1.2}
-      head: {flexion: 6, rotation: 4.8}
+      root: {translation: [0.029, -0.060, -0.008], rotation: [0, 9.4, 0]}
+      lumbar: {flexion: 5, rotation: -4.9}
+      thorax: {flexion: 4, rotation: -3.5}
+      neck: {flexion: 4, rotation: 2.4}
+      head: {flexion: 6, rotation: 5.6}
       clavicle_r: {elevation: 5, protraction: 10}
       clavicle_l: {protraction: -5}
-      shoulder_r: {flexion: 85.6, abduction: -0.8, rotation: -10.2}
+      shoulder_r: {flexion: 80, abduction: 10, rotation: -10}
       shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
-      elbow_r: {flexion: 125.9, pronation: -53.9}
+      elbow_r: {flexion: 95, pronation: -55}
       elbow_l: {flexion: 105, pronation: -60}
-      wrist_r: {flexion: 19, deviation: -22.2, grip: 1}
+      wrist_r: {flexion: -20, deviation: -30, grip: 1}
       wrist_l: {grip: 1}
-      hip_r: {flexion: 25.3, abduction: 12.2, rotation: -16.6}
-      hip_l: {flexion: 10.8, abduction: 15.6, rotation: -27}
-      knee_r: {flexion: 37.2}
-      knee_l: {flexion: 37.2}
-      ankle_r: {dorsiflexion: 9.5, inversion: 3.5}
-      ankle_l: {dorsiflexion: 20.3, inversion: 8.6}
-  - frame: 94
+      hip_r: {flexion: 25, abduction: 13.6, rotation: -15}
+      hip_l: {flexion: 11.2, abduction: 13.9, rotation: -28.3}
+      knee_r: {flexion: 35.3}
+      knee_l: {flexion: 38.4}
+      ankle_r: {dorsiflexion: 7.5, inversion: 5.5}
+      ankle_l: {dorsiflexion: 21.9, inversion: 6.6}
+  - frame: 93
     pose:
-      root: {translation: [0.000, -0.060, 0.000], rotation: [0, 11, 0]}
-      lumbar: {flexion: 2, rotation: -3.5}
-      thorax: {flexion: 2.5, rotation: -2.5}
-      neck: {flexion: 4, rotation: 0}
-      head: {flexion: 6, rotation: 4}
+      root: {translation: [0.029, -0.060, -0.008], rotation: [0, 9.4, 0]}
+      lumbar: {flexion: 5, rotation: -4.9}
+      thorax: {flexion: 4, rotation: -3.5}
+      neck: {flexion: 4, rotation: 2.4}
+      head: {flexion: 6, rotation: 5.6}
       clavicle_r: {elevation: 5, protraction: 10}
       clavicle_l: {protraction: -5}
-      shoulder_r: {flexion: 70.6, abduction: 1, rotation: -10.6}
+      shoulder_r: {flexion: 61, abduction: 28.8, rotation: -9.2}
       shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
-      elbow_r: {flexion: 141.3, pronation: -55.3}
+      elbow_r: {flexion: 145.6, pronation: -50.4}
       elbow_l: {flexion: 105, pronation: -60}
-      wrist_r: {flexion: 14.9, deviation: -29.7, grip: 1}
+      wrist_r: {flexion: 19.1, deviation: -35, grip: 1}
       wrist_l: {grip: 1}
-      hip_r: {flexion: 25.1, abduction: 12.6, rotation: -17.3}
-      hip_l: {flexion: 11.2, abduction: 15.4, rotation: -26.2}
-      knee_r: {flexion: 37.2}
-      knee_l: {flexion: 37.2}
-      ankle_r: {dorsiflexion: 9.6, inversion: 3.6}
-      ankle_l: {dorsiflexion: 20.3, inversion: 8.5}
+      hip_r: {flexion: 25, abduction: 13.6, rotation: -15}
+      hip_l: {flexion: 11.2, abduction: 13.9, rotation: -28.3}
+      knee_r: {flexion: 35.3}
+      knee_l: {flexion: 38.4}
+      ankle_r: {dorsiflexion: 7.5, inversion: 5.5}
+      ankle_l: {dorsiflexion: 21.9, inversion: 6.6}
+  - frame: 97
+    pose:
+      root: {translation: [0.029, -0.060, -0.008], rotation: [0, 9.4, 0]}
+      lumbar: {flexion: 5, rotation: -4.9}
+      thorax: {flexion: 4, rotation: -3.5}
+      neck: {flexion: 4, rotation: 2.4}
+      head: {flexion: 6, rotation: 5.6}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 61, abduction: 28.8, rotation: -9.2}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 145.6, pronation: -50.4}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: 19.1, deviation: -35, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 25, abduction: 13.6, rotation: -15}
+      hip_l: {flexion: 11.2, abduction: 13.9, rotation: -28.3}
+      knee_r: {flexion: 35.3}
+      knee_l: {flexion: 38.4}
+      ankle_r: {dorsiflexion: 7.5, inversion: 5.5}
+      ankle_l: {dorsiflexion: 21.9, inversion: 6.6}
   - frame: 102
     pose:
-      root: {translation: [0.000, -0.060, 0.000], rotation: [0, 12.6, 0]}
-      lumbar: {flexion: 4, rotation: -2.1}
-      thorax: {flexion: 3.5, rotation: -1.5}
-      neck: {flexion: 4, rotation: -2.4}
-      head: {flexion: 6, rotation: 2.4}
+      root: {translation: [0.029, -0.060, -0.008], rotation: [0, 9.4, 0]}
+      lumbar: {flexion: 5, rotation: -4.9}
+      thorax: {flexion: 4, rotation: -3.5}
+      neck: {flexion: 4, rotation: 2.4}
+      head: {flexion: 6, rotation: 5.6}
       clavicle_r: {elevation: 5, protraction: 10}
       clavicle_l: {protraction: -5}
-      shoulder_r: {flexion: 52.1, abduction: -1.6, rotation: -13.4}
+      shoulder_r: {flexion: 50, abduction: 10, rotation: -9.2}
       shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
-      elbow_r: {flexion: 144.6, pronation: -51}
+      elbow_r: {flexion: 145.6, pronation: -50.4}
       elbow_l: {flexion: 105, pronation: -60}
-      wrist_r: {flexion: 21.5, deviation: -29.8, grip: 1}
+      wrist_r: {flexion: 19.1, deviation: -35, grip: 1}
       wrist_l: {grip: 1}
-      hip_r: {flexion: 24.6, abduction: 13.3, rotation: -18.8}
-      hip_l: {flexion: 11.8, abduction: 15.1, rotation: -24.5}
-      knee_r: {flexion: 37.3}
-      knee_l: {flexion: 37.3}
-      ankle_r: {dorsiflexion: 9.8, inversion: 3.6}
-      ankle_l: {dorsiflexion: 20.2, inversion: 8.5}
-  - frame: 112
+      hip_r: {flexion: 25, abduction: 13.6, rotation: -15}
+      hip_l: {flexion: 11.2, abduction: 13.9, rotation: -28.3}
+      knee_r: {flexion: 35.3}
+      knee_l: {flexion: 38.4}
+      ankle_r: {dorsiflexion: 7.5, inversion: 5.5}
+      ankle_l: {dorsiflexion: 21.9, inversion: 6.6}
+  - frame: 114
     pose:
       root: {translation: [0.000, -0.060, 0.000], rotation: [0, 13.4, 0]}
       lumbar: {flexion: 5, rotation: -1.4}
@@ -870,11 +896,11 @@ keys:
       head: {flexion: 6, rotation: 1.6}
       clavicle_r: {elevation: 5, protraction: 10}
       clavicle_l: {protraction: -5}
-      shoulder_r: {flexion: 48.4, abduction: -2, rotation: -12.7}
+      shoulder_r: {flexion: 50, abduction: 10, rotation: -9.2}
       shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
-      elbow_r: {flexion: 146.3, pronation: -49.8}
+      elbow_r: {flexion: 145.6, pronation: -50.4}
       elbow_l: {flexion: 105, pronation: -60}
-      wrist_r: {flexion: 23, deviation: -30.8, grip: 1}
+      wrist_r: {flexion: 19.1, deviation: -35, grip: 1}
       wrist_l: {grip: 1}
       hip_r: {flexion: 24.4, abduction: 13.6, rotation: -19.5}
       hip_l: {flexion: 12.1, abduction: 14.9, rotation: -23.7}
@@ -891,11 +917,11 @@ keys:
       head: {flexion: 6, rotation: 1.6}
       clavicle_r: {elevation: 5, protraction: 10}
       clavicle_l: {protraction: -5}
-      shoulder_r: {flexion: 48.4, abduction: -2, rotation: -12.7}
+      shoulder_r: {flexion: 50, abduction: 10, rotation: -9.2}
       shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
-      elbow_r: {flexion: 146.3, pronation: -49.8}
+      elbow_r: {flexion: 145.6, pronation: -50.4}
       elbow_l: {flexion: 105, pronation: -60}
-      wrist_r: {flexion: 23, deviation: -30.8, grip: 1}
+      wrist_r: {flexion: 19.1, deviation: -35, grip: 1}
       wrist_l: {grip: 1}
       hip_r: {flexion: 24.4, abduction: 13.6, rotation: -19.5}
       hip_l: {flexion: 12.1, abduction: 14.9, rotation: -23.7}
@@ -904,4 +930,5 @@ keys:
       ankle_r: {dorsiflexion: 9.9, inversion: 3.7}
       ankle_l: {dorsiflexion: 20.1, inversion: 8.4}
 props:
-  - nunchaku: {hand: right, stick_length: 0.30, stick_radius: 0.0125, chain_length: 0.10}
+  - nunchaku: {hand: right, stick_length: 0.30, stick_radius: 0.0125, chain_length: 0.10,
+               catch: {frame: 102, joint: shoulder_r}}

@@ -239,7 +239,20 @@ ERRORS = [
      "7: props[0].nunchaku.chain_length: must be a finite number, not nan"),
     (MINIMAL + "props:\n  - nunchaku: {grip: 1}\n",
      "7: props[0].nunchaku.grip: unknown key (allowed: hand, stick_length, stick_radius, "
-     "chain_length)"),
+     "chain_length, catch)"),
+    (MINIMAL + "props:\n  - nunchaku: {catch: {frame: 1}}\n",
+     "7: props[0].nunchaku.catch.joint: required key is missing"),
+    (MINIMAL + "props:\n  - nunchaku: {catch: {frame: 2, joint: shoulder_r}}\n",
+     "7: props[0].nunchaku.catch.frame: frame 2 is outside the motion's frames 1-1"),
+    (MINIMAL + "props:\n  - nunchaku: {catch: {frame: 1.5, joint: shoulder_r}}\n",
+     "7: props[0].nunchaku.catch.frame: must be an integer frame number, not the number 1.5"),
+    (MINIMAL + "props:\n  - nunchaku: {catch: {frame: 1, joint: shoulder}}\n",
+     "7: props[0].nunchaku.catch.joint: unknown catching joint 'shoulder' (did you mean "
+     "'shoulder_r'?) (joints whose body part can hold a stick: lumbar, thorax, neck, head, "
+     "shoulder_r, shoulder_l, elbow_r, elbow_l, wrist_r, wrist_l, hip_r, hip_l, knee_r, knee_l, "
+     "ankle_r, ankle_l)"),
+    (MINIMAL + "props:\n  - nunchaku: {catch: {frame: 1, joint: shoulder_r, at: 2}}\n",
+     "7: props[0].nunchaku.catch.at: unknown key (allowed: frame, joint)"),
 ]
 
 

@@ -7,14 +7,18 @@ checks use short motions built in memory.
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 
 from muscletrace.body.bones import default_bones
 from muscletrace.body.capsules import default_capsules, segment_distance
 from muscletrace.body.skeleton import default_skeleton
+from muscletrace.cli import main
+from muscletrace.errors import UserError
 from muscletrace.mesh import is_closed_oriented
 from muscletrace.motion import Motion, load_motion
 from muscletrace.props import frame_props, props_record
@@ -136,6 +140,68 @@ def test_the_track_is_cached_on_disk(tmp_path, monkeypatch):
     redone = nun.track_for(m)
     assert np.array_equal(redone.stick_b, first.stick_b) and redone.seconds != first.seconds
     nun.clear_cache()
+
+
+# -- the catch ------------------------------------------------------------------------------------
+def _in_node_frame(motion, track, joint: str, points: np.ndarray) -> np.ndarray:
+    """World points (F, k, 3) at the track's frames in the frame of ``joint``'s node."""
+    node = motion.skeleton.node_index[joint]
+    pose = motion.skeleton.forward(motion.channel_values(track.frames.astype(float)))
+    rot, trans = pose.rotations[:, node], pose.translations[:, node]
+    return np.einsum("fji,fkj->fki", rot, points - trans[:, None])
+
+
+def test_the_caught_stick_rides_with_the_upper_arm(motion, track):
+    """The bundled swing ends with stick B caught against the upper arm at frame 102: from then
+    on it is fixed in the upper arm's frame; before, it swung free; at the catch it touched the
+    arm."""
+    catch = motion.props[0].catch
+    assert (catch.frame, catch.joint) == (102, "shoulder_r")
+    local = _in_node_frame(motion, track, "shoulder_r", track.stick_b)
+    k = track.index(catch.frame)
+    np.testing.assert_allclose(local[k:], np.broadcast_to(local[k], local[k:].shape), atol=1e-9)
+    assert np.abs(local[k - 10] - local[k]).max() > 0.05
+    caps = default_capsules()
+    arm = caps.index("upper_arm_r")
+    pose = motion.skeleton.forward(motion.channel_values(np.array([float(catch.frame)])))
+    a, b = caps.world(pose)
+    ends = track.stick_b[k]
+    gap = (segment_distance(ends[None, 0], ends[None, 1], a[:, arm], b[:, arm])[0]
+           - caps.radius[arm] - track.spec.stick_radius)
+    assert gap < nun.CATCH_REACH
+
+
+def test_the_free_stick_flies_over_the_shoulder_and_down_the_back(motion, track):
+    """Frames 80-97 of the bundled swing: stick B flies up over the right shoulder (above the
+    head) and falls down the back, the chain over the shoulder (thorax frame: +y up, +z
+    forward, the thorax pivot 1.2 m high)."""
+    local = _in_node_frame(motion, track, "thorax", track.stick_b)
+    flight = local[track.index(86):track.index(92) + 1, 1, 1]
+    assert flight.max() > 0.6  # the far end over the head
+    chain_end, far_end = local[track.index(96)]
+    assert far_end[2] < -0.08 and far_end[1] < 0.3  # down the back
+    assert chain_end[1] > 0.3  # the chain over the shoulder
+
+
+def test_a_catch_the_stick_does_not_reach_is_an_error(tmp_path, capsys):
+    """A catch by a body part far from the free stick is refused: a one-line error naming the
+    file and the key, exit code 2."""
+    data = {"muscletrace": 1, "name": "miss", "frames": "1-12",
+            "keys": [{"frame": 1, "pose": {"shoulder_r": {"flexion": 45},
+                                           "wrist_r": {"grip": 1}}}],
+            "props": [{"nunchaku": {"hand": "right", "catch": {"frame": 6, "joint": "knee_l"}}}]}
+    with pytest.raises(UserError) as err:
+        nun.simulate(Motion.from_data(data, "miss.yaml"))
+    assert re.fullmatch(r"miss\.yaml: props\[0\]\.nunchaku\.catch: at frame 6 stick B is "
+                        r"\d+\.\d cm from the body part of knee_l \(capsule shank_l\); a catch "
+                        r"must be within 3 cm", str(err.value)), str(err.value)
+    path = tmp_path / "miss.yaml"
+    path.write_text(yaml.safe_dump(data))
+    nun.clear_cache()
+    assert main(["inspect", str(path), "-f", "6", "--json", "--no-skin"]) == 2
+    out, errtext = capsys.readouterr()
+    assert out == "" and len(errtext.strip().splitlines()) == 1
+    assert errtext.startswith(f"{path}: props[0].nunchaku.catch: at frame 6 stick B is ")
 
 
 # -- per-frame props: meshes and the inspect record ------------------------------------------------

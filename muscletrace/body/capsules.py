@@ -33,6 +33,10 @@ class Capsules:
     def index(self, name: str) -> int:
         return self.names.index(name)
 
+    def on_node(self, node: int) -> np.ndarray:
+        """Indices of the capsules riding on skeleton node ``node``."""
+        return np.flatnonzero(self.nodes == node)
+
     def world(self, pose: Pose) -> tuple[np.ndarray, np.ndarray]:
         """World end points ``(a, b)``, each (F, C, 3), for the F frames of ``pose``."""
         rot = pose.rotations[:, self.nodes]  # (F, C, 3, 3)
@@ -122,6 +126,17 @@ def default_capsules() -> Capsules:
     """The default body's collision capsules."""
     text = resources.files("muscletrace.body").joinpath("data/capsules.yaml").read_text("utf-8")
     return load_capsules(yaml.safe_load(text), default_skeleton())
+
+
+@cache
+def catching_joints() -> tuple[str, ...]:
+    """Joints of the default body whose body part (the node the joint moves) carries a collision
+    capsule, so it can hold a prop against the body: ``shoulder_r`` (the upper arm), ``knee_l``
+    (the shank), ..."""
+    skeleton = default_skeleton()
+    nodes = set(default_capsules().nodes.tolist())
+    return tuple(j for j in skeleton.joint_dofs
+                 if j in skeleton.node_index and skeleton.node_index[j] in nodes)
 
 
 def penetration(capsules: Capsules, pose: Pose, pairs: np.ndarray | None = None) -> np.ndarray:

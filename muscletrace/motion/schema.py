@@ -41,6 +41,7 @@ import numpy as np
 import yaml
 from numpy.typing import ArrayLike
 
+from ..body.capsules import catching_joints
 from ..body.skeleton import Channel, Skeleton, default_skeleton
 from ..errors import UserError
 from ..yamlsource import Document, KeyPath, describe_value, format_path, load_yaml
@@ -62,7 +63,8 @@ _TOP_KEYS = ("muscletrace", "name", "fps", "frames", "scene", "body", "interpola
 _BODY_KEYS = ("model", "k", "muscles", "skin")
 _SKIN_KEYS = ("curvature_weight", "distance_weight", "thickness")
 _KEY_KEYS = ("frame", "pose")
-_NUNCHAKU_KEYS = ("hand", "stick_length", "stick_radius", "chain_length")
+_NUNCHAKU_KEYS = ("hand", "stick_length", "stick_radius", "chain_length", "catch")
+_CATCH_KEYS = ("frame", "joint")
 
 
 # -- data ---------------------------------------------------------------------------------------
@@ -94,13 +96,24 @@ class Key:
 
 
 @dataclass(frozen=True)
+class NunchakuCatch:
+    """From ``frame`` on, the free stick is clamped by the body part that ``joint`` moves (e.g.
+    ``shoulder_r``: the upper arm presses it against the trunk) and rides with it."""
+
+    frame: int
+    joint: str
+
+
+@dataclass(frozen=True)
 class NunchakuProp:
-    """A nunchaku held in ``hand``: two sticks joined by a chain (lengths in metres)."""
+    """A nunchaku held in ``hand``: two sticks joined by a chain (lengths in metres), and an
+    optional catch of the free stick."""
 
     hand: str = "right"
     stick_length: float = 0.30
     stick_radius: float = 0.0125
     chain_length: float = 0.10
+    catch: NunchakuCatch | None = None
 
 
 @dataclass(frozen=True)
@@ -349,7 +362,7 @@ class _Validator:
             frames = self.frames(data["frames"])
         else:
             frames = tuple(range(keys[0].frame, keys[-1].frame + 1))
-        props = self.props(data.get("props"))
+        props = self.props(data.get("props"), frames)
         return Motion(path=self.path, name=name, fps=fps, frames=frames, scene=scene, body=body,
                       interpolation=interpolation, keys=keys, props=props)
 
@@ -492,7 +505,7 @@ class _Validator:
                    for i, v in enumerate(value))
         return (x, y, z)
 
-    def props(self, value: Any) -> tuple[NunchakuProp, ...]:
+    def props(self, value: Any, frames: tuple[int, ...]) -> tuple[NunchakuProp, ...]:
         path: KeyPath = ("props",)
         if value is None:
             return ()
@@ -511,10 +524,10 @@ class _Validator:
             if kind not in PROP_TYPES:
                 raise self.error(here + (kind,), f"unknown prop type {kind!r} (known: "
                                                  f"{', '.join(PROP_TYPES)})")
-            out.append(self.nunchaku(here + (kind,), spec))
+            out.append(self.nunchaku(here + (kind,), spec, frames))
         return tuple(out)
 
-    def nunchaku(self, path: KeyPath, value: Any) -> NunchakuProp:
+    def nunchaku(self, path: KeyPath, value: Any, frames: tuple[int, ...]) -> NunchakuProp:
         spec = self.mapping(path, value, _NUNCHAKU_KEYS)
         defaults = NunchakuProp()
 
@@ -525,8 +538,28 @@ class _Validator:
 
         hand = (self.choice(path + ("hand",), spec["hand"], HANDS, "hand")
                 if "hand" in spec else defaults.hand)
+        catch = self.catch(path + ("catch",), spec["catch"], frames) if "catch" in spec else None
         return NunchakuProp(hand=hand, stick_length=get("stick_length"),
-                            stick_radius=get("stick_radius"), chain_length=get("chain_length"))
+                            stick_radius=get("stick_radius"), chain_length=get("chain_length"),
+                            catch=catch)
+
+    def catch(self, path: KeyPath, value: Any, frames: tuple[int, ...]) -> NunchakuCatch:
+        spec = self.mapping(path, value, _CATCH_KEYS, required=_CATCH_KEYS)
+        frame = spec["frame"]
+        if isinstance(frame, bool) or not isinstance(frame, int):
+            raise self.error(path + ("frame",), f"must be an integer frame number, not "
+                                                f"{describe_value(frame)}")
+        if not frames[0] <= frame <= frames[-1]:
+            raise self.error(path + ("frame",), f"frame {frame} is outside the motion's frames "
+                                                f"{frames[0]}-{frames[-1]}")
+        joint = spec["joint"]
+        catchers = catching_joints()
+        if not isinstance(joint, str) or joint not in catchers:
+            reason = (_unknown("catching joint", joint, catchers) if isinstance(joint, str)
+                      else f"must be a joint name, not {describe_value(joint)}")
+            raise self.error(path + ("joint",), reason + f" (joints whose body part can hold "
+                                                         f"a stick: {', '.join(catchers)})")
+        return NunchakuCatch(frame=frame, joint=joint)
 
 
 # -- text helpers -------------------------------------------------------------------------------

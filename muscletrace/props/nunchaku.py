@@ -26,6 +26,13 @@ SCA 2019: many small substeps rather than many iterations per step):
   with Extended Position Based Dynamics", SCA 2020, section 3.5). Velocities are damped a little
   (air drag).
 
+A catch (``catch: {frame, joint}`` in the prop) clamps stick B: at that frame it must
+touch the catching body part (within :data:`CATCH_REACH` of a collision capsule riding the joint's
+node, e.g. the upper arm for ``shoulder_r``), and from then on it rides rigidly with that part,
+pressed against the body, while the chain stays simulated between the two sticks. The catch is
+the animator's cue, like the ``grip`` DOF that holds stick A; the simulation refuses a catch the
+stick does not reach.
+
 The run starts from the motion's first frame with stick B hanging still below the hand, settles
 for :data:`PREROLL_SECONDS` with the body held in that pose, then follows the motion. Everything is
 numpy, deterministic for a given motion, and simulated once per motion (cached in memory and on
@@ -45,14 +52,15 @@ from pathlib import Path
 
 import numpy as np
 
-from ..body.capsules import Capsules, default_capsules, segment_closest
+from ..body.capsules import Capsules, default_capsules, segment_closest, segment_distance
 from ..body.skeleton import Skeleton, default_skeleton, mirror_points
 from ..cache import cache_dir, load_cached, save_cached
+from ..errors import UserError
 
 log = logging.getLogger(__name__)
 
 #: bump when the simulation changes, so cached tracks are recomputed
-SIM_VERSION = 1
+SIM_VERSION = 2
 GRAVITY = np.array([0.0, -9.81, 0.0])
 #: substeps per frame (at 24 fps: 0.65 ms)
 SUBSTEPS = 64
@@ -67,6 +75,8 @@ PROJECTION_TOLERANCE = 2e-5
 MAX_PROJECTIONS = 30
 #: friction coefficients (static, dynamic) against the body, the floor and stick A
 FRICTION = (0.6, 0.4)
+#: how close (m) stick B must come to the catching body part's capsule for a catch to hold it
+CATCH_REACH = 0.03
 #: hardwood stick density (kg/m^3) and chain mass per metre (kg/m)
 WOOD_DENSITY = 750.0
 CHAIN_MASS_PER_METRE = 0.35
@@ -89,11 +99,16 @@ class NunchakuSpec:
     stick_radius: float = 0.0125
     chain_length: float = 0.10
     links: int = 8
+    catch_frame: int | None = None  # stick B is clamped from this frame on
+    catch_joint: str | None = None  # by the body part this joint moves
 
     @classmethod
     def from_prop(cls, prop) -> NunchakuSpec:
+        catch = prop.catch
         return cls(hand=prop.hand, stick_length=prop.stick_length,
-                   stick_radius=prop.stick_radius, chain_length=prop.chain_length)
+                   stick_radius=prop.stick_radius, chain_length=prop.chain_length,
+                   catch_frame=catch.frame if catch else None,
+                   catch_joint=catch.joint if catch else None)
 
     @property
     def hand_node(self) -> str:
@@ -191,6 +206,7 @@ class _Solver:
         self.radius = np.concatenate([[0.0], np.full(n, spec.joint_radius),
                                       [spec.stick_radius] * 2])
         self.floor = floor_y
+        self.caught = False
         self.pitch = spec.pitch
         self.length = spec.stick_length
         # constraint Jacobian (links + 4 rows: links, stick length, stick midpoint x/y/z); the
@@ -201,6 +217,12 @@ class _Solver:
             self._jac[n + 1 + i, n + 1, i] = 1.0
             self._jac[n + 1 + i, n, i] = -0.5
             self._jac[n + 1 + i, n + 2, i] = -0.5
+
+    def catch(self) -> None:
+        """Make stick B kinematic (clamped by the body): its particles get no corrections."""
+        self.caught = True
+        self.w = self.w.copy()
+        self.w[self.n:] = 0.0
 
     def energy(self, x: np.ndarray, v: np.ndarray) -> float:
         m = self.mass[1:]
@@ -219,9 +241,10 @@ class _Solver:
         mass-weighted (``J W J^T``) system solved directly; the chain is short, so the dense
         (links + 4)-square system costs less than many Gauss-Seidel sweeps and leaves no
         residual stretch, whatever the mass ratio of stick and links."""
-        n, m = self.n, self.n + 4
+        n = self.n
+        m = n if self.caught else n + 4  # a caught stick B is kinematic: only the links remain
         jac = self._jac
-        c = np.empty(m)
+        c = np.empty(n + 4)
         for _ in range(iterations):
             d = x[1:n + 1] - x[:n]
             length = np.sqrt(np.einsum("ij,ij->i", d, d))
@@ -236,11 +259,11 @@ class _Solver:
             c[:n] = length - self.pitch
             c[n] = lr - self.length
             c[n + 1:] = x[n + 1] - 0.5 * (x[n] + x[n + 2])
-            if tolerance and np.max(np.abs(c)) < tolerance:
+            if tolerance and np.max(np.abs(c[:m])) < tolerance:
                 return
-            wj = jac * self.w[None, :, None]
-            a = np.einsum("cpi,dpi->cd", wj, jac)
-            lam = np.linalg.solve(a, -c)
+            wj = jac[:m] * self.w[None, :, None]
+            a = np.einsum("cpi,dpi->cd", wj, jac[:m])
+            lam = np.linalg.solve(a, -c[:m])
             x += np.einsum("c,cpi->pi", lam, wj)
 
     def _joint_contacts(self, x, x0, cap_a, cap_b, cap_a0, cap_b0, radius) -> None:
@@ -310,6 +333,7 @@ class _Solver:
     def _floor(self, x: np.ndarray, x0: np.ndarray) -> None:
         mu_s, mu_k = FRICTION
         depth = self.floor + self.radius[1:] - x[1:, 1]
+        depth[self.w[1:] == 0] = 0.0  # a caught stick B moves with the body
         hit = np.flatnonzero(depth > 0) + 1
         if len(hit):
             dep = depth[hit - 1][:, None]
@@ -323,18 +347,22 @@ class _Solver:
 
     # -- stepping -------------------------------------------------------------------------------
     def step(self, x: np.ndarray, v: np.ndarray, dt: float, damping: float, anchor: np.ndarray,
-             colliders: tuple) -> tuple[np.ndarray, np.ndarray]:
+             colliders: tuple, held: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
         """One substep from positions ``x`` and velocities ``v`` (rows as in the class doc; row 0
-        is replaced by ``anchor``); returns the new positions and velocities."""
+        is replaced by ``anchor``, and once stick B is caught its three rows by ``held``);
+        returns the new positions and velocities."""
         cap_a, cap_b, cap_a0, cap_b0, radius = colliders
         v = v * np.exp(-damping * dt)
         v[1:] += GRAVITY * dt
         x0 = x
         x = x + v * dt
         x[0] = anchor
+        if held is not None:
+            x[self.n:] = held
         self._project(x, 2)
         self._joint_contacts(x, x0, cap_a, cap_b, cap_a0, cap_b0, radius)
-        self._rod_contacts(x, x0, cap_a, cap_b, cap_a0, cap_b0, radius)
+        if not self.caught:
+            self._rod_contacts(x, x0, cap_a, cap_b, cap_a0, cap_b0, radius)
         self._floor(x, x0)
         self._project(x, MAX_PROJECTIONS, tolerance=PROJECTION_TOLERANCE)
         v = (x - x0) / dt
@@ -347,19 +375,23 @@ class _Solver:
 
 @dataclass(frozen=True)
 class HandPath:
-    """Kinematic inputs at every substep: stick A's end points and the body capsules."""
+    """Kinematic inputs at every substep: stick A's end points, the body capsules, and the
+    catching node's transform (when the prop has a catch)."""
 
     stick_a: np.ndarray  # (S, 2, 3) chain end, far end
     cap_a: np.ndarray  # (S, C, 3)
     cap_b: np.ndarray  # (S, C, 3)
+    catch_rot: np.ndarray | None = None  # (S, 3, 3)
+    catch_trans: np.ndarray | None = None  # (S, 3)
 
 
 def hand_path(skeleton: Skeleton, capsules: Capsules, spec: NunchakuSpec,
               values: np.ndarray, chunk: int = 2048) -> HandPath:
     """Forward kinematics of channel values (S, C) -> stick A and capsules per substep."""
     node = skeleton.node_index[spec.hand_node]
+    catcher = skeleton.node_index[spec.catch_joint] if spec.catch_joint else None
     chain_end, far_end = spec.stick_a_local()
-    sticks, caps_a, caps_b = [], [], []
+    sticks, caps_a, caps_b, c_rot, c_trans = [], [], [], [], []
     for start in range(0, len(values), chunk):
         pose = skeleton.forward(values[start:start + chunk])
         rot, trans = pose.rotations[:, node], pose.translations[:, node]
@@ -368,7 +400,12 @@ def hand_path(skeleton: Skeleton, capsules: Capsules, spec: NunchakuSpec,
         a, b = capsules.world(pose)
         caps_a.append(a)
         caps_b.append(b)
-    return HandPath(np.concatenate(sticks), np.concatenate(caps_a), np.concatenate(caps_b))
+        if catcher is not None:
+            c_rot.append(pose.rotations[:, catcher])
+            c_trans.append(pose.translations[:, catcher])
+    return HandPath(np.concatenate(sticks), np.concatenate(caps_a), np.concatenate(caps_b),
+                    np.concatenate(c_rot) if c_rot else None,
+                    np.concatenate(c_trans) if c_trans else None)
 
 
 def straight_state(spec: NunchakuSpec, anchor: np.ndarray,
@@ -388,15 +425,28 @@ def hanging_state(spec: NunchakuSpec, anchor: np.ndarray) -> NunchakuState:
     return straight_state(spec, anchor, np.array([0.0, -1.0, 0.0]))
 
 
+class CatchMissed(Exception):
+    """Stick B was too far from the catching body part at the catch."""
+
+    def __init__(self, distance: float, capsule: str):
+        super().__init__(f"stick B is {distance * 100:.1f} cm from {capsule}")
+        self.distance = distance
+        self.capsule = capsule
+
+
 def run(spec: NunchakuSpec, path: HandPath, capsules: Capsules, substeps: int, fps: float,
         state: NunchakuState, damping: np.ndarray, floor_y: float = 0.0,
-        exclude: tuple[int, ...] = (), measure_from: int = 0) -> dict[str, np.ndarray]:
+        exclude: tuple[int, ...] = (), measure_from: int = 0, catch_step: int | None = None,
+        catch_capsules: np.ndarray | None = None) -> dict[str, np.ndarray]:
     """Integrate over the substeps of ``path`` (S + 1 samples: S substeps), recording every
     ``substeps``-th sample (sample 0 is the initial state).
 
-    ``damping`` (S,) per-substep velocity damping (1/s); ``exclude``: capsules left out. Returns the recorded points (R, links + 3, 3) (row 0: the
-    anchor), energies (R,), the largest link stretch at each record (R,) and over all substeps
-    from ``measure_from`` on.
+    ``damping`` (S,) per-substep velocity damping (1/s); ``exclude``: capsules left out. From
+    sample ``catch_step`` on, stick B rides with the catching node (``path.catch_rot`` /
+    ``catch_trans``); at that sample it must lie within :data:`CATCH_REACH` of one of the
+    ``catch_capsules``, or :class:`CatchMissed` is raised. Returns the recorded points (R,
+    links + 3, 3) (row 0: the anchor), energies (R,), the largest link stretch at each record (R,)
+    and over all substeps from ``measure_from`` on.
     """
     keep = np.setdiff1d(np.arange(len(capsules.names)), np.array(exclude, dtype=int))
     radius = np.concatenate([capsules.radius[keep], [spec.stick_radius]])
@@ -417,9 +467,21 @@ def run(spec: NunchakuSpec, path: HandPath, capsules: Capsules, substeps: int, f
     tips = path.stick_a[:, 1] + short * (path.stick_a[:, 0] - path.stick_a[:, 1])
     col_a = np.concatenate([path.cap_a[:, keep], path.stick_a[:, 1:]], axis=1)
     col_b = np.concatenate([path.cap_b[:, keep], tips[:, None]], axis=1)
-    for k in range(steps):
+    held_local = None  # stick B's rows in the catching node's frame, once caught
+    n = spec.links
+    for k in range(steps + 1):
+        if k == catch_step:
+            _check_catch(x[n:], spec, path.cap_a[k, catch_capsules], path.cap_b[k, catch_capsules],
+                         capsules.radius[catch_capsules],
+                         [capsules.names[i] for i in catch_capsules])
+            held_local = (x[n:] - path.catch_trans[k]) @ path.catch_rot[k]
+            solver.catch()
+        if k == steps:
+            break
+        held = (None if held_local is None
+                else held_local @ path.catch_rot[k + 1].T + path.catch_trans[k + 1])
         x, v = solver.step(x, v, dt, float(damping[k]), path.stick_a[k + 1, 0],
-                           (col_a[k + 1], col_b[k + 1], col_a[k], col_b[k], radius))
+                           (col_a[k + 1], col_b[k + 1], col_a[k], col_b[k], radius), held)
         stretch = solver.stretch(x)
         if stretch > worst and k >= measure_from:
             worst, worst_step = stretch, k
@@ -429,6 +491,16 @@ def run(spec: NunchakuSpec, path: HandPath, capsules: Capsules, substeps: int, f
     return {"x": rec_x, "energy": rec_e, "stretch": rec_s, "max_stretch": float(worst),
             "worst_step": worst_step,
             "final": NunchakuState(x[1:].copy(), v[1:].copy())}
+
+
+def _check_catch(rod: np.ndarray, spec: NunchakuSpec, cap_a: np.ndarray, cap_b: np.ndarray,
+                 radius: np.ndarray, names: list[str]) -> None:
+    """Raise :class:`CatchMissed` unless stick B (``rod``: chain end, centre, far end) is within
+    :data:`CATCH_REACH` of one of the catching part's capsules."""
+    gap = segment_distance(rod[None, 0], rod[None, 2], cap_a, cap_b) - radius - spec.stick_radius
+    k = int(np.argmin(gap))
+    if gap[k] > CATCH_REACH:
+        raise CatchMissed(float(gap[k]), names[k])
 
 
 def simulate(motion, body=None, prop: int = 0, frames: tuple[int, int] | None = None,
@@ -445,7 +517,8 @@ def simulate(motion, body=None, prop: int = 0, frames: tuple[int, int] | None = 
         Frame range to simulate (default: the motion's frames and keys).
     initial : NunchakuState, optional
         Start state at the first frame (default: hanging still, then ``preroll`` seconds of
-        settling in the first frame's pose).
+        settling in the first frame's pose). A catch (see the module docstring) is applied when
+        its frame lies in the simulated range.
     """
     skeleton = body.skeleton if body is not None else default_skeleton()
     capsules = default_capsules()
@@ -459,8 +532,19 @@ def simulate(motion, body=None, prop: int = 0, frames: tuple[int, int] | None = 
     path = hand_path(skeleton, capsules, spec, values)
     state = initial or hanging_state(spec, path.stick_a[0, 0])
     damping = np.where(np.arange(len(times) - 1) < n_pre, PREROLL_DAMPING, DAMPING)
-    out = run(spec, path, capsules, substeps, motion.fps, state, damping, floor_y=0.0,
-              measure_from=n_pre)
+    catch_step, catchers = None, None
+    if spec.catch_frame is not None and first <= spec.catch_frame <= last:
+        catch_step = n_pre + (spec.catch_frame - first) * substeps
+        catchers = capsules.on_node(skeleton.node_index[spec.catch_joint])
+    try:
+        out = run(spec, path, capsules, substeps, motion.fps, state, damping, floor_y=0.0,
+                  measure_from=n_pre, catch_step=catch_step, catch_capsules=catchers)
+    except CatchMissed as missed:
+        raise UserError(f"at frame {spec.catch_frame} stick B is {missed.distance * 100:.1f} cm "
+                        f"from the body part of {spec.catch_joint} (capsule {missed.capsule}); a "
+                        f"catch must be within {CATCH_REACH * 100:.0f} cm",
+                        file=str(motion.path) if motion.path else None,
+                        key=f"props[{prop}].nunchaku.catch") from None
     rec = out["x"][n_pre // substeps:]
     energy = out["energy"][n_pre // substeps:]
     stretch = out["stretch"][n_pre // substeps:]
