@@ -45,7 +45,7 @@ materials:
 
 looks:
   xray:
-    skin: {opacity: 0.12}
+    skin: {opacity: 0.25}
     muscle: {opacity: 0.55}
 
 integrator:

@@ -42,7 +42,7 @@ LOOKS: dict[str, Look] = {
                     description="bones and muscles, no skin (the paper's figures)"),
     "skin": Look("skin", ("skin", "prop"), requires=("skin",), description="the skin"),
     "xray": Look("xray", ("skin", "muscle", "tendon", "bone", "prop"),
-                 materials={"skin": {"opacity": 0.12}, "muscle": {"opacity": 0.55},
+                 materials={"skin": {"opacity": 0.25}, "muscle": {"opacity": 0.55},
                             "tendon": {"opacity": 0.7}},
                  description="muscles and bones through a translucent skin"),
 }
