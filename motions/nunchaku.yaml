@@ -10,13 +10,18 @@
 #   80-93   an over-the-shoulder swing: the fist drops low in front, then drives up past the right
 #           shoulder and stops beside the neck; the free stick flies up over the shoulder (89-92)
 #           and falls down the back (92-97), the chain over the trapezius;
-#   97-102  the elbow comes down and in; the free stick swings out along the back of the shoulder
-#           and at frame 102, touching the back of the upper arm, is caught there (the prop's
-#           `catch`: from then on it rides with the upper arm);
-#   102-128 the trunk settles back into the stance, the nunchaku held at the shoulder.
+#   97-108  the catch under the arm: the fist stays in front of the shoulder, the held stick
+#           pointing up and back past the neck, while the elbow comes down and in; the chain slides
+#           over the shoulder and the free stick, hanging down the back, drops into the back of the
+#           armpit, where the upper arm closes on it against the ribs. At frame 108 it touches
+#           both, and is caught there (the prop's `catch`: from then on it rides with the arm);
+#   108-128 the trunk settles back into the stance, the nunchaku held: one stick up by the head
+#           in the fist, the chain over the shoulder, the other stick tucked under the arm.
 # Frames 1-80 were solved with the feet planted (the legs take the weight shift) and the right arm
 # reaching its fist targets, every 2 frames during the swings; the shoulder swing's end pose by
-# the same solver (the ferrule of the held stick at the neck, the stick pointing up and back).
+# the same solver (the ferrule of the held stick at the neck, the stick pointing up and back); the
+# two keys of the catch (101, 105) by a search over the arm's angles with the simulation in the
+# loop, for a free stick that ends pressed between the upper arm and the chest.
 muscletrace: 1
 name: nunchaku
 fps: 24
@@ -866,7 +871,7 @@ keys:
       knee_l: {flexion: 38.4}
       ankle_r: {dorsiflexion: 7.5, inversion: 5.5}
       ankle_l: {dorsiflexion: 21.9, inversion: 6.6}
-  - frame: 102
+  - frame: 101
     pose:
       root: {translation: [0.029, -0.060, -0.008], rotation: [0, 9.4, 0]}
       lumbar: {flexion: 5, rotation: -4.9}
@@ -875,11 +880,11 @@ keys:
       head: {flexion: 6, rotation: 5.6}
       clavicle_r: {elevation: 5, protraction: 10}
       clavicle_l: {protraction: -5}
-      shoulder_r: {flexion: 50, abduction: 10, rotation: -9.2}
+      shoulder_r: {flexion: 64.4, abduction: 33.3, rotation: -11.1}
       shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
-      elbow_r: {flexion: 145.6, pronation: -50.4}
+      elbow_r: {flexion: 146.4, pronation: -53.7}
       elbow_l: {flexion: 105, pronation: -60}
-      wrist_r: {flexion: 19.1, deviation: -35, grip: 1}
+      wrist_r: {flexion: 32.3, deviation: -34.7, grip: 1}
       wrist_l: {grip: 1}
       hip_r: {flexion: 25, abduction: 13.6, rotation: -15}
       hip_l: {flexion: 11.2, abduction: 13.9, rotation: -28.3}
@@ -887,7 +892,49 @@ keys:
       knee_l: {flexion: 38.4}
       ankle_r: {dorsiflexion: 7.5, inversion: 5.5}
       ankle_l: {dorsiflexion: 21.9, inversion: 6.6}
-  - frame: 114
+  - frame: 105
+    pose:
+      root: {translation: [0.029, -0.060, -0.008], rotation: [0, 9.4, 0]}
+      lumbar: {flexion: 5, rotation: -4.9}
+      thorax: {flexion: 4, rotation: -3.5}
+      neck: {flexion: 4, rotation: 2.4}
+      head: {flexion: 6, rotation: 5.6}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 50.2, abduction: 27.6, rotation: -17.9}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 147.4, pronation: -51.8}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: 44.2, deviation: -30.2, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 25, abduction: 13.6, rotation: -15}
+      hip_l: {flexion: 11.2, abduction: 13.9, rotation: -28.3}
+      knee_r: {flexion: 35.3}
+      knee_l: {flexion: 38.4}
+      ankle_r: {dorsiflexion: 7.5, inversion: 5.5}
+      ankle_l: {dorsiflexion: 21.9, inversion: 6.6}
+  - frame: 110
+    pose:
+      root: {translation: [0.029, -0.060, -0.008], rotation: [0, 9.4, 0]}
+      lumbar: {flexion: 5, rotation: -4.9}
+      thorax: {flexion: 4, rotation: -3.5}
+      neck: {flexion: 4, rotation: 2.4}
+      head: {flexion: 6, rotation: 5.6}
+      clavicle_r: {elevation: 5, protraction: 10}
+      clavicle_l: {protraction: -5}
+      shoulder_r: {flexion: 50.2, abduction: 27.6, rotation: -17.9}
+      shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
+      elbow_r: {flexion: 147.4, pronation: -51.8}
+      elbow_l: {flexion: 105, pronation: -60}
+      wrist_r: {flexion: 44.2, deviation: -30.2, grip: 1}
+      wrist_l: {grip: 1}
+      hip_r: {flexion: 25, abduction: 13.6, rotation: -15}
+      hip_l: {flexion: 11.2, abduction: 13.9, rotation: -28.3}
+      knee_r: {flexion: 35.3}
+      knee_l: {flexion: 38.4}
+      ankle_r: {dorsiflexion: 7.5, inversion: 5.5}
+      ankle_l: {dorsiflexion: 21.9, inversion: 6.6}
+  - frame: 120
     pose:
       root: {translation: [0.000, -0.060, 0.000], rotation: [0, 13.4, 0]}
       lumbar: {flexion: 5, rotation: -1.4}
@@ -896,11 +943,11 @@ keys:
       head: {flexion: 6, rotation: 1.6}
       clavicle_r: {elevation: 5, protraction: 10}
       clavicle_l: {protraction: -5}
-      shoulder_r: {flexion: 50, abduction: 10, rotation: -9.2}
+      shoulder_r: {flexion: 50.2, abduction: 27.6, rotation: -17.9}
       shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
-      elbow_r: {flexion: 145.6, pronation: -50.4}
+      elbow_r: {flexion: 147.4, pronation: -51.8}
       elbow_l: {flexion: 105, pronation: -60}
-      wrist_r: {flexion: 19.1, deviation: -35, grip: 1}
+      wrist_r: {flexion: 44.2, deviation: -30.2, grip: 1}
       wrist_l: {grip: 1}
       hip_r: {flexion: 24.4, abduction: 13.6, rotation: -19.5}
       hip_l: {flexion: 12.1, abduction: 14.9, rotation: -23.7}
@@ -917,11 +964,11 @@ keys:
       head: {flexion: 6, rotation: 1.6}
       clavicle_r: {elevation: 5, protraction: 10}
       clavicle_l: {protraction: -5}
-      shoulder_r: {flexion: 50, abduction: 10, rotation: -9.2}
+      shoulder_r: {flexion: 50.2, abduction: 27.6, rotation: -17.9}
       shoulder_l: {flexion: -25, abduction: 22, rotation: 10}
-      elbow_r: {flexion: 145.6, pronation: -50.4}
+      elbow_r: {flexion: 147.4, pronation: -51.8}
       elbow_l: {flexion: 105, pronation: -60}
-      wrist_r: {flexion: 19.1, deviation: -35, grip: 1}
+      wrist_r: {flexion: 44.2, deviation: -30.2, grip: 1}
       wrist_l: {grip: 1}
       hip_r: {flexion: 24.4, abduction: 13.6, rotation: -19.5}
       hip_l: {flexion: 12.1, abduction: 14.9, rotation: -23.7}
@@ -931,4 +978,4 @@ keys:
       ankle_l: {dorsiflexion: 20.1, inversion: 8.4}
 props:
   - nunchaku: {hand: right, stick_length: 0.30, stick_radius: 0.0125, chain_length: 0.10,
-               catch: {frame: 102, joint: shoulder_r}}
+               catch: {frame: 108, joint: shoulder_r}}

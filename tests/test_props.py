@@ -152,23 +152,29 @@ def _in_node_frame(motion, track, joint: str, points: np.ndarray) -> np.ndarray:
 
 
 def test_the_caught_stick_rides_with_the_upper_arm(motion, track):
-    """The bundled swing ends with stick B caught against the upper arm at frame 102: from then
-    on it is fixed in the upper arm's frame; before, it swung free; at the catch it touched the
-    arm."""
+    """The bundled swing ends with stick B caught under the right arm at frame 108: at the catch
+    it is pressed between the upper arm and the chest (within 1 cm of both) below the shoulder;
+    from then on it is fixed in the upper arm's frame; before, it swung free."""
     catch = motion.props[0].catch
-    assert (catch.frame, catch.joint) == (102, "shoulder_r")
+    assert (catch.frame, catch.joint) == (108, "shoulder_r")
     local = _in_node_frame(motion, track, "shoulder_r", track.stick_b)
     k = track.index(catch.frame)
     np.testing.assert_allclose(local[k:], np.broadcast_to(local[k], local[k:].shape), atol=1e-9)
     assert np.abs(local[k - 10] - local[k]).max() > 0.05
     caps = default_capsules()
-    arm = caps.index("upper_arm_r")
     pose = motion.skeleton.forward(motion.channel_values(np.array([float(catch.frame)])))
     a, b = caps.world(pose)
     ends = track.stick_b[k]
-    gap = (segment_distance(ends[None, 0], ends[None, 1], a[:, arm], b[:, arm])[0]
-           - caps.radius[arm] - track.spec.stick_radius)
-    assert gap < nun.CATCH_REACH
+
+    def gap(name: str) -> float:
+        i = caps.index(name)
+        return float(segment_distance(ends[None, 0], ends[None, 1], a[:, i], b[:, i])[0]
+                     - caps.radius[i] - track.spec.stick_radius)
+
+    assert gap("upper_arm_r") < 0.01
+    assert min(gap("chest_high"), gap("chest_low")) < 0.01
+    shoulder = pose.translations[0, motion.skeleton.node_index["shoulder_r"]]
+    assert ends.mean(axis=0)[1] < shoulder[1] - 0.05  # hanging below the shoulder joint
 
 
 def test_the_free_stick_flies_over_the_shoulder_and_down_the_back(motion, track):
