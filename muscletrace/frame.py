@@ -14,7 +14,8 @@ import numpy as np
 
 from .body.skeleton import Pose, Skeleton, default_skeleton
 from .mesh import Mesh, is_closed_oriented
-from .muscles.deform import MuscleModel, MuscleState, MuscleSystem
+from .muscles.deform import MuscleModel
+from .muscles.system import MuscleState, MuscleSystem
 
 
 class Body:

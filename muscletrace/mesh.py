@@ -73,6 +73,16 @@ def dot3(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return a[..., 0] * b[..., 0] + a[..., 1] * b[..., 1] + a[..., 2] * b[..., 2]
 
 
+def length3(v: np.ndarray) -> np.ndarray:
+    """Euclidean length over the last axis, kept as a length-1 axis."""
+    return np.sqrt(dot3(v, v))[..., None]
+
+
+def unit(v: np.ndarray) -> np.ndarray:
+    """``v`` scaled to unit length along the last axis (zero vectors stay near zero)."""
+    return v / np.maximum(length3(v), 1e-12)
+
+
 def face_normals_unnormalised(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
     """Cross products of each face's edges (twice the area times the unit normal)."""
     v = vertices[faces]
