@@ -21,7 +21,8 @@ import numpy as np
 
 from muscletrace.frame import Body, evaluate
 from muscletrace.motion import load_motion
-from muscletrace.skin import frame_stats, skin_model
+from muscletrace.mesh import Mesh
+from muscletrace.skin import exposed_tissue, frame_stats, skin_model
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -44,7 +45,7 @@ def main() -> None:
                 s.thickness)  # factorise
     t3 = time.perf_counter()
     frames = np.linspace(motion.frames[0], motion.frames[-1], args.frames).round().astype(int)
-    geom, skin, check, cont = [], [], [], []
+    geom, skin, check, cont, exposed = [], [], [], [], []
     for f in frames:
         a = time.perf_counter()
         frame = evaluate(motion, int(f), body=body)
@@ -53,6 +54,8 @@ def main() -> None:
         c = time.perf_counter()
         frame_stats(model, result, frame)
         d = time.perf_counter()
+        exposed.append((int(f), exposed_tissue(Mesh(result.vertices, result.faces),
+                                               frame.muscles)))
         geom.append(b - a)
         skin.append(c - b)
         check.append(d - c)
@@ -74,6 +77,12 @@ def main() -> None:
     print(f"exact checks (penetration, self-intersections): median {med(check) * ms:8.1f} ms")
     if cont:
         print(f"one frame's skin by continuation: median {med(cont) * ms:8.1f} ms")
+    print("muscle coming through the skin (vertices outside it, by ray parity):")
+    for f, out in exposed:
+        worst = sorted(out.items(), key=lambda item: -item[1][1])[:3]
+        text = ", ".join(f"{name} {frac * 100:.0f}% up to {far * 1e3:.1f} mm"
+                         for name, (frac, far) in worst) or "none"
+        print(f"  frame {f:3d}: {text}")
 
 
 if __name__ == "__main__":

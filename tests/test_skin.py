@@ -107,6 +107,28 @@ def test_inside_points_and_grid_sdf_are_exact_enough():
     assert np.allclose(depth, np.maximum(-sd, 0.0), atol=1e-9)
 
 
+def test_exposed_tissue_finds_a_muscle_through_the_skin():
+    """A 'muscle' sphere pushed half out of a 'skin' sphere: the vertices outside and how far
+    out, exactly; a muscle well inside is not reported."""
+    from muscletrace.mesh import Mesh
+    from muscletrace.skin import exposed_tissue
+
+    s = trimesh.creation.icosphere(4)
+    skin = Mesh(np.asarray(s.vertices), np.asarray(s.faces))
+    m = trimesh.creation.icosphere(3)  # other vertices than the skin's: no ray through a vertex
+    v, f = np.asarray(m.vertices) @ trimesh.transformations.rotation_matrix(
+        0.3, [1.0, 2.0, 3.0])[:3, :3].T, np.asarray(m.faces)
+    inner = Mesh(0.3 * v + [0.013, 0.007, 0.0], f)
+    poking = Mesh(0.3 * v + [0.9, 0.0, 0.0], f)
+    out = exposed_tissue(skin, {"inner": inner, "poking": poking})
+    assert set(out) == {"poking"}
+    frac, far = out["poking"]
+    # the vertices beyond the unit sphere: |x| > 1
+    expected = float(np.mean(np.linalg.norm(poking.vertices, axis=1) > 1.0))
+    assert frac == pytest.approx(expected, abs=0.01)
+    assert far == pytest.approx(0.2, abs=0.005)  # the far pole at x = 1.2
+
+
 def test_self_intersections_counted_exactly():
     s = trimesh.creation.icosphere(2)
     v, f = np.asarray(s.vertices), np.asarray(s.faces)

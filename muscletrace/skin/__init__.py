@@ -115,6 +115,24 @@ def skin_for_frame(body, frame, settings=None, resolution: str = "default",
     return result.mesh, frame_stats(model, result, frame, exact=stats)
 
 
+def exposed_tissue(skin: Mesh, meshes: dict[str, Mesh]) -> dict[str, tuple[float, float]]:
+    """Tissue the skin fails to cover: for each of ``meshes`` (name -> closed mesh) with a
+    vertex outside the closed ``skin``, the fraction of its vertices outside and how far the
+    farthest lies outside (m). It sees what ``max_penetration`` (skin vertices inside tissue)
+    does not: a muscle coming through between the skin's vertices. Inside is by ray parity, which
+    is only approximate where the skin crosses itself."""
+    from .queries import inside_points, unsigned_distance
+
+    out = {}
+    for name, m in meshes.items():
+        outside = ~inside_points(m.vertices, skin.vertices, skin.faces)
+        if outside.any():
+            far = unsigned_distance(m.vertices[outside], [(skin.vertices, skin.faces)],
+                                    limit=1.0)
+            out[name] = (float(outside.mean()), float(far.max()))
+    return out
+
+
 def skin_record(stats: dict) -> dict:
     """The pinned ``"skin"`` object of ``inspect --json`` from :func:`skin_for_frame`'s stats:
     lengths to the micrometre, area and energy to 6 significant digits."""

@@ -7,9 +7,10 @@ outward-oriented surface, so two of its sheets in contact face each other, and e
 the outer side of the other. Per round:
 
 1. *Broad phase*: pairs of vertices nearer than a little more than the longest edge (a k-d
-   tree) that were much further apart on the rest skin: those are distinct sheets come together. Two
-   crossing triangles always have such a pair of corners, since the crossing point is within an
-   edge of a corner of each.
+   tree) that were much further apart on the rest skin, or whose rest normals face each other
+   (two sheets already close in the rest pose: the hand beside the thigh): those are distinct
+   sheets come together. Two crossing triangles always have such a pair of corners, since the
+   crossing point is within an edge of a corner of each.
 2. *Narrow phase*: the faces round those vertices are tested exactly for crossing
    (:func:`.intersections.intersecting_pairs`).
 3. *Response*: for a crossing pair of faces A, B that face each other, every corner of A behind
@@ -30,7 +31,7 @@ import numpy as np
 from scipy import sparse
 from scipy.spatial import cKDTree
 
-from ..mesh import cross3, edges_of
+from ..mesh import cross3, edges_of, vertex_normals
 from .intersections import intersecting_pairs
 
 #: the broad phase looks this many times the longest edge (at the 99th percentile) around a vertex
@@ -51,6 +52,10 @@ CLOSING = 2.0
 
 #: crossing faces whose normals make a cosine below this face each other (two sheets in contact)
 FACING = -0.2
+
+#: two near vertices whose rest normals make a cosine below this are on different sheets, however
+#: near they were on the rest skin
+REST_FACING = -0.5
 
 
 class SelfContact:
@@ -82,6 +87,7 @@ class SelfContact:
                                               shape=(n, len(self.faces)))
         self.adjacency = adjacency
         self.degree = np.asarray(self.adjacency.sum(1)).ravel()
+        self.rest_normals = vertex_normals(self.rest, self.faces)
 
     def near_vertices(self, x: np.ndarray) -> np.ndarray:
         """Vertices (indices) near a vertex of another sheet (the broad phase)."""
@@ -93,8 +99,10 @@ class SelfContact:
         far = np.linalg.norm(self.rest[pairs[:, 0]] - self.rest[pairs[:, 1]], axis=1)
         now = np.linalg.norm(x[pairs[:, 0]] - x[pairs[:, 1]], axis=1)
         # neighbours on one sheet are about as far apart as on the rest skin; two sheets come
-        # together from much further apart
-        pairs = pairs[far > np.maximum(CLOSING * now, self.same_sheet)]
+        # together from much further apart, or were already face to face on the rest skin
+        facing = np.einsum("ij,ij->i", self.rest_normals[pairs[:, 0]],
+                           self.rest_normals[pairs[:, 1]]) < REST_FACING
+        pairs = pairs[(far > np.maximum(CLOSING * now, self.same_sheet)) | facing]
         return np.unique(pairs.ravel())
 
     def crossing(self, x: np.ndarray) -> np.ndarray:

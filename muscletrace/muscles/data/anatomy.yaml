@@ -359,6 +359,9 @@ muscles:
     via:
       - {bone: tibia_r, at: shaft_lat_mid, offset: [-0.005, 0.0, 0.015]}
       - {bone: tibia_r, at: medial_malleolus, offset: [-0.015, 0.05, 0.025], wrap: [0, 0, 1]}
+      # under the extensor retinaculum: the tendon crosses the front of the ankle about 9 mm
+      # from the talus (without it the tendon bowstrings 3 cm in front of the joint)
+      - {bone: foot_r, at: navicular, offset: [-0.0195, 0.0378, -0.0293]}
     insertion: foot_r.medial_cuneiform
     tendon: [0.03, 0.4]
     radius: [0.013, 0.012]
