@@ -21,7 +21,6 @@ import numpy as np
 
 from muscletrace.frame import Body, evaluate
 from muscletrace.motion import load_motion
-from muscletrace.mesh import Mesh
 from muscletrace.skin import exposed_tissue, frame_stats, skin_model
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -54,8 +53,7 @@ def main() -> None:
         c = time.perf_counter()
         frame_stats(model, result, frame)
         d = time.perf_counter()
-        exposed.append((int(f), exposed_tissue(Mesh(result.vertices, result.faces),
-                                               frame.muscles)))
+        exposed.append((int(f), exposed_tissue(result.mesh, frame.muscles)))
         geom.append(b - a)
         skin.append(c - b)
         check.append(d - c)

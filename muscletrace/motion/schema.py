@@ -317,6 +317,11 @@ class _Validator:
             raise self.error(path, f"must be a finite number, not {_fmt(value)}")
         return float(value)
 
+    def frame_number(self, path: KeyPath, value: Any) -> int:
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise self.error(path, f"must be an integer frame number, not {describe_value(value)}")
+        return value
+
     def in_range(self, path: KeyPath, value: Any, lo: float, hi: float, text: str) -> float:
         x = self.number(path, value)
         if not lo <= x <= hi:
@@ -456,10 +461,7 @@ class _Validator:
         for i, item in enumerate(value):
             here = path + (i,)
             item = self.mapping(here, item, _KEY_KEYS, required=("frame",))
-            frame = item["frame"]
-            if isinstance(frame, bool) or not isinstance(frame, int):
-                raise self.error(here + ("frame",), f"must be an integer frame number, not "
-                                                    f"{describe_value(frame)}")
+            frame = self.frame_number(here + ("frame",), item["frame"])
             if frame < 0:
                 raise self.error(here + ("frame",), f"must be >= 0, not {frame}")
             if out and frame <= out[-1].frame:
@@ -545,10 +547,7 @@ class _Validator:
 
     def catch(self, path: KeyPath, value: Any, frames: tuple[int, ...]) -> NunchakuCatch:
         spec = self.mapping(path, value, _CATCH_KEYS, required=_CATCH_KEYS)
-        frame = spec["frame"]
-        if isinstance(frame, bool) or not isinstance(frame, int):
-            raise self.error(path + ("frame",), f"must be an integer frame number, not "
-                                                f"{describe_value(frame)}")
+        frame = self.frame_number(path + ("frame",), spec["frame"])
         if not frames[0] <= frame <= frames[-1]:
             raise self.error(path + ("frame",), f"frame {frame} is outside the motion's frames "
                                                 f"{frames[0]}-{frames[-1]}")

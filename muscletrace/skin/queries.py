@@ -137,7 +137,7 @@ def inside_grid(vertices: np.ndarray, faces: np.ndarray, origin: np.ndarray, spa
     return (np.cumsum(toggles, axis=2)[:, :, : shape[2]] & 1).astype(bool)
 
 
-def _face_tree(meshes: list[tuple[np.ndarray, np.ndarray]]):
+def face_tree(meshes: list[tuple[np.ndarray, np.ndarray]]):
     """A k-d tree over the face centroids of several meshes, with their corner positions."""
     corners = np.concatenate([v[f] for v, f in meshes])  # (F, 3, 3)
     centre = corners.mean(1)
@@ -150,7 +150,7 @@ def unsigned_distance(points: np.ndarray, meshes: list[tuple[np.ndarray, np.ndar
     """Distance from points (N, 3) to the nearest triangle of ``meshes`` ((vertices, faces) pairs),
     exact up to the choice of the ``k`` nearest face centroids as candidates; ``limit`` where no
     face is within ``limit``."""
-    tree, corners, radius = tree or _face_tree(meshes)
+    tree, corners, radius = tree or face_tree(meshes)
     out = np.full(len(points), float(limit))
     if not len(points):
         return out
