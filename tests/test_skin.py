@@ -367,6 +367,58 @@ def test_no_penetration_or_self_intersection_at_150_degree_knee(body):
     assert st["max_penetration"] <= 0.001 and st["self_intersections"] == 0
 
 
+def _pair_set(pairs) -> set:
+    return {tuple(p) for p in np.sort(np.asarray(pairs), axis=1).tolist()}
+
+
+def test_crossing_tracker_finds_what_a_new_broad_phase_finds(body, model):
+    """After the first round the self-contact pass searches only round the moved vertices; it
+    must find every crossing pair that a broad phase over the whole skin finds, and only pairs
+    that do cross (the exact test over all pairs of the skin's faces)."""
+    from muscletrace.skin.contact import CrossingTracker
+
+    frame = body.frame(_pose(body, **ELBOW_140))
+    x = model.solve(frame).vertices
+    rng = np.random.default_rng(3)
+    tracker = CrossingTracker(model.contact, x)
+    assert _pair_set(tracker.pairs) == _pair_set(model.contact.crossing(x))
+    # twice: jitter the skin within 3 cm of a corner of a crossing face by about 8 mm
+    for _ in range(2):
+        moved = np.zeros(len(x), bool)
+        centre = x[rng.choice(model.faces[tracker.pairs].ravel())]
+        moved[np.linalg.norm(x - centre, axis=1) < 0.03] = True
+        x = x.copy()
+        x[moved] += rng.normal(scale=0.008, size=(int(moved.sum()), 3))
+        found = _pair_set(tracker.update(x, moved))
+        assert _pair_set(model.contact.crossing(x)) <= found
+        assert found <= _pair_set(intersecting_pairs(x, model.faces)) and found
+
+
+def test_frame_query_after_a_refresh_matches_the_full_query(body, model):
+    """The query on the pairs kept at a refresh gives exactly the full query's distances and
+    gradients, for points moved less than its reach and (queried in full) further."""
+    from muscletrace.skin.queries import FrameQuery
+
+    frame = body.frame(_pose(body, elbow_r__flexion=100, knee_l__flexion=60))
+    x = model.solve(frame).vertices
+    pose = model.tissue.pose(model._muscle_vertices(frame), frame.node_rotations,
+                             frame.node_translations)
+    query = FrameQuery(model.binding, model.tissue, pose)
+    full = model.binding.split(model.tissue, pose, x)
+    for a, b in zip(query.refresh(x), full):
+        assert np.array_equal(a, b)
+    assert len(query.active.vertex) < 0.5 * len(model.binding.vertex)
+    rng = np.random.default_rng(5)
+    step = rng.normal(size=x.shape)
+    step /= np.linalg.norm(step, axis=1, keepdims=True)
+    length = rng.uniform(0.0, 1.0, len(x)) * query.reach
+    length[::7] = 3 * query.reach  # beyond the reach: queried against all pairs
+    y = x + step * length[:, None]
+    mask = rng.uniform(size=len(x)) < 0.8
+    for a, b in zip(query(y, mask=mask), model.binding.split(model.tissue, pose, y, mask=mask)):
+        assert np.array_equal(a, b)
+
+
 def test_bind_pose_is_clean(body, model):
     _, _, st = _skin(body, model.rest.bind_values.copy())
     assert st["self_intersections"] == 0 and st["max_penetration"] <= 0.001

@@ -89,11 +89,20 @@ class SelfContact:
         self.degree = np.asarray(self.adjacency.sum(1)).ravel()
         self.rest_normals = vertex_normals(self.rest, self.faces)
 
-    def near_vertices(self, x: np.ndarray) -> np.ndarray:
-        """Vertices (indices) near a vertex of another sheet (the broad phase)."""
+    def near_vertices(self, x: np.ndarray, among: np.ndarray | None = None) -> np.ndarray:
+        """Vertices (indices) near a vertex of another sheet (the broad phase); with ``among``
+        (indices), only the pairs with one of those vertices."""
         edge = np.linalg.norm(x[self.edges[:, 0]] - x[self.edges[:, 1]], axis=1)
         reach = REACH * float(np.percentile(edge, 99))
-        pairs = cKDTree(x).query_pairs(reach, output_type="ndarray")
+        tree = cKDTree(x)
+        if among is None:
+            pairs = tree.query_pairs(reach, output_type="ndarray")
+        else:
+            lists = tree.query_ball_point(x[among], reach, workers=2, return_sorted=False)
+            counts = np.fromiter((len(v) for v in lists), np.int64, len(lists))
+            other = np.concatenate([np.asarray(v, np.int64) for v in lists])
+            pairs = np.stack([np.repeat(among, counts), other], 1)
+            pairs = pairs[pairs[:, 0] != pairs[:, 1]]
         if not len(pairs):
             return np.zeros(0, np.int64)
         far = np.linalg.norm(self.rest[pairs[:, 0]] - self.rest[pairs[:, 1]], axis=1)
@@ -156,4 +165,38 @@ class SelfContact:
         return out, moved
 
 
-__all__ = ["SelfContact"]
+class CrossingTracker:
+    """The crossing face pairs of one skin while some of its vertices move (the rounds of the
+    self-contact pass of one frame): after the first broad phase over the whole skin
+    (:meth:`SelfContact.crossing`), a round looks again only round the vertices that moved.
+
+    A pair of vertices neither of which moved is as near or far as before, so the broad phase
+    over the pairs with a moved vertex finds the near vertices that a broad phase over the whole
+    skin would find anew; the faces round them and those that crossed before are tested
+    exactly. (So it finds every pair the whole-skin search finds, and a few more: faces that
+    still cross after their corners stopped being near another sheet's by the broad phase's
+    measure.)
+    """
+
+    def __init__(self, contact: SelfContact, x: np.ndarray):
+        self.contact = contact
+        self.pairs = contact.crossing(x)
+
+    def update(self, x: np.ndarray, moved: np.ndarray) -> np.ndarray:
+        """The crossing pairs (P, 2) at x after the ``moved`` vertices (boolean, V) moved."""
+        idx = np.flatnonzero(moved)
+        if not len(idx):
+            return self.pairs
+        c = self.contact
+        near = c.near_vertices(x, among=idx)
+        faces = c.faces[self.pairs.ravel()].ravel() if len(self.pairs) else near[:0]
+        verts = np.union1d(near, faces)
+        if not len(verts):
+            self.pairs = np.zeros((0, 2), np.int64)
+            return self.pairs
+        sub = np.unique(c.vertex_faces[verts].indices)
+        self.pairs = sub[intersecting_pairs(x, c.faces[sub])]
+        return self.pairs
+
+
+__all__ = ["CrossingTracker", "SelfContact"]

@@ -57,8 +57,9 @@ from scipy import sparse
 from scipy.sparse import linalg as sla
 
 from ..mesh import Mesh, cross3, is_closed_oriented, vertex_adjacency
-from .contact import SelfContact
-from .queries import KIND_BONE, KIND_SHEET, KIND_TUBE, Binding, TissueModel, candidate_pairs
+from .contact import CrossingTracker, SelfContact
+from .queries import (KIND_BONE, KIND_SHEET, KIND_TUBE, Binding, FrameQuery, TissueModel,
+                      candidate_pairs)
 from .rest import RestSkin, resolution, rest_skin
 
 log = logging.getLogger(__name__)
@@ -459,7 +460,7 @@ class SkinModel:
             p[need] += _contact_step(self.gap - phi[need], gphi[need])
         return p
 
-    def _constrain(self, x: np.ndarray, pose, h: np.ndarray, q, rounds: int = 3):
+    def _constrain(self, x: np.ndarray, query: FrameQuery, h: np.ndarray, q, rounds: int = 3):
         """Hard one-sided constraints after a solve: every vertex on its own side of the
         bisector between own and foreign tissue (by :attr:`gap`), and no nearer to any tissue
         than its floor (half its thickness, 0.5-3 mm). A vertex held by both slides along the
@@ -493,45 +494,52 @@ class SkinModel:
                 t -= np.einsum("ij,ij->i", t, u)[:, None] * u
                 t /= np.maximum(np.linalg.norm(t, axis=1, keepdims=True), 1e-9)
                 x[both] += (floor - dn)[both, None] * t
-            q = self._requery(pose, x, q, moved)
+            q = self._requery(query, x, q, moved)
         return x, q
 
-    def _requery(self, pose, x: np.ndarray, q, moved: np.ndarray):
+    @staticmethod
+    def _requery(query: FrameQuery, x: np.ndarray, q, moved: np.ndarray):
         """The query ``q`` with the ``moved`` vertices queried again at x."""
-        new = self.binding.split(self.tissue, pose, x, mask=moved)
+        new = query(x, mask=moved)
         return tuple(np.where(moved[:, None], n, o) if o.ndim == 2 else np.where(moved, n, o)
                      for n, o in zip(new, q))
 
-    def _untangle(self, x: np.ndarray, pose, h: np.ndarray, q):
+    def _untangle(self, x: np.ndarray, query: FrameQuery, h: np.ndarray, q):
         """Self-contact rounds (:mod:`.contact`): push crossing sheets of the skin apart, then
         re-apply the tissue constraints to the moved vertices. Stops when nothing crosses;
         returns the round with the fewest crossing face pairs (the rounds need not improve
-        monotonically where the tissue leaves no room), its query and the rounds run."""
+        monotonically where the tissue leaves no room), its query and the rounds run. After the
+        first round only the skin round the moved vertices is searched again
+        (:class:`.CrossingTracker`)."""
         best = None
         rounds = 0
+        tracker = CrossingTracker(self.contact, x)
+        pairs = tracker.pairs
         for rounds in range(CONTACT_ROUNDS + 1):
-            pairs = self.contact.crossing(x)
             if best is None or len(pairs) < best[0]:
                 best = (len(pairs), x, q)
             if not len(pairs) or rounds == CONTACT_ROUNDS:
                 break
+            before = x
             x, moved = self.contact.push(x, pairs)
-            x, q = self._constrain(x, pose, h, self._requery(pose, x, q, moved))
+            x, q = self._constrain(x, query, h, self._requery(query, x, q, moved))
+            pairs = tracker.update(x, np.any(x != before, axis=1))
         return best[1], best[2], rounds
 
-    def _iterate(self, x: np.ndarray, pose, h: np.ndarray, eps1: float, eps2: float,
-                 iterations: int, q=None):
+    def _iterate(self, x: np.ndarray, query: FrameQuery, h: np.ndarray, eps1: float,
+                 eps2: float, iterations: int, q=None):
         """``iterations`` rounds of closest points -> solve, then the hard constraints; returns
         the positions and the final query (d_own, g_own, d_foreign, g_foreign)."""
         lu = self.factor(eps1, eps2)
         o, io = self.order, self.inverse_order
-        q = q if q is not None else self.binding.split(self.tissue, pose, x)
+        q = q if q is not None else query(x)
         for _ in range(iterations):
             p = self._targets(x, q, h)
             rhs = (eps2 * self.mass)[:, None] * p
             x = lu.solve(rhs[o])[io]
-            q = self.binding.split(self.tissue, pose, x)
-        return self._constrain(x, pose, h, q)
+            # the first solve moves the skin furthest; the later queries are local to it
+            q = query.refresh(x) if query.active is None else query(x)
+        return self._constrain(x, query, h, q)
 
     def continuation_steps(self, rotations: np.ndarray) -> int:
         """How many continuation steps a pose needs: one per 35° of the largest rotation of a
@@ -557,8 +565,9 @@ class SkinModel:
         h = self.thickness(thickness)
         rot, trans = frame.node_rotations, frame.node_translations
         pose = self.tissue.pose(self._muscle_vertices(frame), rot, trans)
+        query = FrameQuery(self.binding, self.tissue, pose)
         x0 = self._lbs(rot, trans)
-        q = self.binding.split(self.tissue, pose, x0)
+        q = query(x0)
         e0 = self.energy(x0, np.minimum(q[0], q[2]), h, eps1, eps2)[0]
         steps = self.continuation_steps(rot) if continuation and values is not None else 1
         iterations = 0
@@ -567,8 +576,8 @@ class SkinModel:
             x = self._continue(frame, np.asarray(values, float), steps, h, eps1, eps2)
             iterations += (steps - 1) * ITERATIONS
             q = None
-        x, q = self._iterate(x, pose, h, eps1, eps2, ITERATIONS, q)
-        x, q, contact_rounds = self._untangle(x, pose, h, q)
+        x, q = self._iterate(x, query, h, eps1, eps2, ITERATIONS, q)
+        x, q, contact_rounds = self._untangle(x, query, h, q)
         d = np.minimum(q[0], q[2])
         iterations += ITERATIONS
         e, ec, ed = self.energy(x, d, h, eps1, eps2)
@@ -587,7 +596,8 @@ class SkinModel:
             rot, trans = fr.node_rotations, fr.node_translations
             x = self._lbs(rot, trans, base=x, from_rot=prev_r, from_trans=prev_t)
             pose = self.tissue.pose(self._muscle_vertices(fr), rot, trans)
-            x, _ = self._iterate(x, pose, h, eps1, eps2, ITERATIONS)
+            x, _ = self._iterate(x, FrameQuery(self.binding, self.tissue, pose), h, eps1, eps2,
+                                 ITERATIONS)
             prev_r, prev_t = rot, trans
         return self._lbs(frame.node_rotations, frame.node_translations, base=x, from_rot=prev_r,
                          from_trans=prev_t)

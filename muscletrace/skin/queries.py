@@ -534,35 +534,49 @@ class Binding:
         key = np.unique(np.stack([kind, 1 - own.astype(np.int64), vertex, prim], 1).astype(
             np.int64), axis=0)
         self.n_vertices = n_vertices
-        self.kind = key[:, 0].astype(np.int8)
-        self.own = key[:, 1] == 0
-        self.vertex, self.prim = key[:, 2], key[:, 3]
-        self.groups = []
-        for k in np.unique(self.kind):
+        kind = key[:, 0].astype(np.int8)
+        own = key[:, 1] == 0
+        vertex, prim = key[:, 2], key[:, 3]
+        groups = []
+        for k in np.unique(kind):
             for is_own in (True, False):
-                sel = (self.kind == k) & (self.own == is_own)
-                if not sel.any():
-                    continue
-                v, p = self.vertex[sel], self.prim[sel]
-                start = np.flatnonzero(np.concatenate([[True], v[1:] != v[:-1]]))
-                gid = np.repeat(np.arange(len(start)),
-                                np.diff(np.concatenate([start, [len(v)]])))
-                self.groups.append((int(k), is_own, v, p, start, gid, v[start]))
+                sel = (kind == k) & (own == is_own)
+                if sel.any():
+                    groups.append((int(k), is_own, vertex[sel], prim[sel]))
+        self._set_groups(groups)
+
+    def _set_groups(self, groups: list) -> None:
+        """The groups (kind, own, vertex, prim), each sorted by vertex, with the offsets of each
+        vertex's run."""
+        self.groups = []
+        for k, is_own, v, p in groups:
+            start = np.flatnonzero(np.concatenate([[True], v[1:] != v[:-1]]))
+            gid = np.repeat(np.arange(len(start)), np.diff(np.concatenate([start, [len(v)]])))
+            self.groups.append((k, is_own, v, p, start, gid, v[start]))
+        self.kind = np.concatenate([np.full(len(g[2]), g[0], np.int8) for g in groups])
+        self.own = np.concatenate([np.full(len(g[2]), g[1]) for g in groups])
+        self.vertex = np.concatenate([g[2] for g in groups])
+        self.prim = np.concatenate([g[3] for g in groups])
 
     @classmethod
     def from_pairs(cls, n_vertices: int, vertex, kind, prim, own=None) -> Binding:
         return cls(n_vertices, np.asarray(vertex), np.asarray(kind), np.asarray(prim), own)
 
     def split(self, model: TissueModel, pose: TissuePose, points: np.ndarray,
-              mask: np.ndarray | None = None):
+              mask: np.ndarray | None = None, keep: float | None = None):
         """Distance and unit gradient to the nearest own and the nearest foreign primitive of
         each point: ``(d_own, g_own, d_foreign, g_foreign)``; distance ``inf`` where a point has
         no primitive of that sort. With a boolean ``mask`` (V,) only those points are queried
-        (the others get ``inf``)."""
+        (the others get ``inf``). With ``keep`` (m; not with ``mask``) it also returns the
+        binding of the pairs whose distance is within ``keep`` of the nearest of their sort
+        (own or foreign) at these points."""
         out = {True: (np.full(self.n_vertices, np.inf), np.zeros((self.n_vertices, 3))),
                False: (np.full(self.n_vertices, np.inf), np.zeros((self.n_vertices, 3)))}
         fns = {KIND_BONE: model.bone_pairs, KIND_TUBE: model.tube_pairs,
                KIND_SHEET: model.sheet_pairs}
+        if keep is not None and mask is not None:
+            raise ValueError("keep needs every point queried (no mask)")
+        distances = []
         for kind, is_own, v, p, start, gid, gv in self.groups:
             dmin, grad = out[is_own]
             if mask is not None:
@@ -576,6 +590,8 @@ class Binding:
                 start = np.cumsum(counts) - counts
                 gid = np.repeat(np.arange(len(sel)), counts)
             d, g = fns[kind](pose, points[v], p)
+            if keep is not None:
+                distances.append(d)
             dk = np.minimum.reduceat(d, start)
             pos = np.flatnonzero(d == dk[gid])
             first = np.empty(len(start), dtype=np.int64)
@@ -583,7 +599,17 @@ class Binding:
             better = dk < dmin[gv]
             dmin[gv[better]] = dk[better]
             grad[gv[better]] = g[first[better]]
-        return out[True][0], out[True][1], out[False][0], out[False][1]
+        q = out[True][0], out[True][1], out[False][0], out[False][1]
+        if keep is None:
+            return q
+        groups = []
+        for (kind, is_own, v, p, *_), d in zip(self.groups, distances):
+            near = d <= out[is_own][0][v] + keep
+            groups.append((kind, is_own, v[near], p[near]))
+        active = Binding.__new__(Binding)
+        active.n_vertices = self.n_vertices
+        active._set_groups(groups)
+        return q, active
 
     def nearest(self, model: TissueModel, pose: TissuePose,
                 points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -592,6 +618,54 @@ class Binding:
         do, go, df, gf = self.split(model, pose, points)
         foreign = df < do
         return np.where(foreign, df, do), np.where(foreign[:, None], gf, go)
+
+
+class FrameQuery:
+    """The distance queries of one frame (:meth:`Binding.split` at changing points), cheaper
+    after a :meth:`refresh`: then a point that stays within :attr:`reach` of where it was at the
+    refresh is queried against only those of its pairs that were within :attr:`margin` of its
+    nearest one there, since no other pair can have become its nearest. (A primitive's distance
+    changes at most about as fast as the point moves, by up to a factor :data:`LIPSCHITZ` for
+    the fans' lenses, whose half thickness falls towards their rim; ``reach`` is ``margin``
+    divided by twice that.) A point further from where it was is queried against all its pairs.
+
+    Parameters
+    ----------
+    binding, model, pose
+        The skin's binding, the tissue and the frame's tissue pose.
+    """
+
+    #: the pairs kept at a refresh: within this distance (m) of the nearest of their sort
+    MARGIN = 0.01
+    #: how much faster than the point a bound distance may change
+    LIPSCHITZ = 2.5
+
+    def __init__(self, binding: Binding, model: TissueModel, pose: TissuePose):
+        self.binding, self.model, self.pose = binding, model, pose
+        self.active: Binding | None = None
+        self.anchor: np.ndarray | None = None
+        self.reach = self.MARGIN / (2.0 * self.LIPSCHITZ)
+
+    def refresh(self, points: np.ndarray):
+        """The full query at ``points``, which become the anchor of the cheaper ones."""
+        q, self.active = self.binding.split(self.model, self.pose, points, keep=self.MARGIN)
+        self.anchor = points.copy()
+        return q
+
+    def __call__(self, points: np.ndarray, mask: np.ndarray | None = None):
+        """``(d_own, g_own, d_foreign, g_foreign)`` at ``points`` (only where ``mask``)."""
+        if self.active is None:
+            return self.binding.split(self.model, self.pose, points, mask=mask)
+        moved = np.einsum("ij,ij->i", points - self.anchor, points - self.anchor)
+        far = moved > self.reach**2
+        near = ~far if mask is None else mask & ~far
+        far = far if mask is None else mask & far
+        q = self.active.split(self.model, self.pose, points, mask=near)
+        if not far.any():
+            return q
+        full = self.binding.split(self.model, self.pose, points, mask=far)
+        return tuple(np.where(far[:, None], b, a) if a.ndim == 2 else np.where(far, b, a)
+                     for a, b in zip(q, full))
 
 
 def candidate_pairs(model: TissueModel, pose: TissuePose, points: np.ndarray,
@@ -689,6 +763,6 @@ def inside_depth(points: np.ndarray, meshes: list[tuple[np.ndarray, np.ndarray]]
     return depth
 
 
-__all__ = ["Binding", "GridSDF", "TissueModel", "TissuePose", "candidate_pairs",
+__all__ = ["Binding", "FrameQuery", "GridSDF", "TissueModel", "TissuePose", "candidate_pairs",
            "closest_on_triangles", "inside_depth", "inside_grid", "inside_points",
            "unsigned_distance"]
