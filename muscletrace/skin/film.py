@@ -29,6 +29,13 @@ contact rule keeps it on its own side of the bisector between own and foreign ti
 skins pressed together share the gap instead of passing through each other; and after the solve
 a hard one-sided projection keeps every vertex out of the tissue (METHOD.md §3b).
 
+The distance term sees the tissue from the skin's vertices only, so a muscle can come out
+through the skin between them (a shortened, thickened deltoid under a raised arm). From the
+second iteration on, muscle vertices outside the skin (ray parity) more than
+:data:`COVER_BEYOND` beyond the nearest skin vertex move that vertex's target out along its
+normal, to hold them its thickness inside; not where two skins press together, where the
+contact rule decides.
+
 Optionally (``continuation=True``) a pose is reached from the bind pose in steps of at most 35°
 per joint, each carrying the last solution by the bones' incremental motion before re-solving.
 Measured here it does not reduce the self-intersections of deep creases and costs 4-6 times as
@@ -43,8 +50,8 @@ What this does not do (measured, see the tests marked xfail): deep creases (140�
 knee, the chambered kick) still leave crossing face pairs (the contact pass removes about half
 to two thirds of them), and where the muscle meshes themselves overlap by 1-2 cm (calf against
 hamstrings, biceps against brachioradialis) or a fan folds (pectoralis with the arm across the
-chest) the skin can end up to a few centimetres inside one of them: the sheet primitives of the
-fans and the contact between overlapping tissues are the weak points.
+chest) the skin can end up to a few centimetres inside one of them: the contact between
+overlapping tissues is the weak point.
 """
 
 from __future__ import annotations
@@ -88,6 +95,10 @@ FACING = -0.2
 
 #: where two skins are pressed together, a vertex may come this near (m) to its own tissue
 CONTACT_FLOOR = 0.0001
+
+#: tissue that comes through the skin further than this (m) beyond the nearest skin vertex is
+#: covered (:meth:`SkinModel._coverage`): the skin there moves out over it
+COVER_BEYOND = 0.003
 
 #: rounds of the self-contact pass (crossing sheets pushed apart, then the tissue constraints)
 CONTACT_ROUNDS = 4
@@ -295,6 +306,8 @@ class SkinModel:
             self.weights, self.weight_nodes = data["weights"], data["weight_nodes"]
             self.binding = Binding.from_pairs(n, data["b_vertex"], data["b_kind"],
                                               data["b_prim"], data["b_own"])
+        # per frame the fans are measured as whole meshes (their sheet points bound them)
+        self.binding = self.tissue.exact_fans(self.binding)
         # rest distance of every vertex: its thickness at the reference thickness
         pose = self.tissue.pose(self._muscle_vertices(bind), self.bind_rotations,
                                 self.bind_translations)
@@ -447,10 +460,12 @@ class SkinModel:
         s = np.clip((d_foreign + d_own) / np.maximum(h_f + h_o, 1e-6), 0.0, 1.0)
         return d_foreign - d_own - (h_f - h_o) * s
 
-    def _targets(self, x: np.ndarray, q, h: np.ndarray) -> np.ndarray:
+    def _targets(self, x: np.ndarray, q, h: np.ndarray,
+                 cover: np.ndarray | None = None) -> np.ndarray:
         """Target points p for the solve: each vertex's closest point on its own tissue's offset
         surface (distance h), moved onto its own side of the bisector between its own and any
-        foreign tissue (linearised at x)."""
+        foreign tissue (linearised at x), and moved out over any of the tissue points ``cover``
+        that the skin at x leaves outside it (:meth:`_coverage`)."""
         do, go, df, gf = q
         p = x - (do - h)[:, None] * go
         gphi = gf - go
@@ -458,7 +473,41 @@ class SkinModel:
         need = _facing(go, gf, df) & (phi < self.gap)
         if need.any():
             p[need] += _contact_step(self.gap - phi[need], gphi[need])
+        if cover is not None:
+            v, out, normal = self._coverage(x, cover, h)
+            # not where two skins press together (a crease): there the contact rule decides
+            free = ~(_facing(go, gf, df) & (self._phi(do, df, h) < 2.0 * self.gap))[v]
+            v, out, normal = v[free], out[free], normal[free]
+            short = out - np.einsum("ij,ij->i", p[v] - x[v], normal)
+            p[v] += np.maximum(short, 0.0)[:, None] * normal
         return p
+
+    def _coverage(self, x: np.ndarray, tissue: np.ndarray, h: np.ndarray):
+        """Where tissue comes through the skin between its vertices: the skin vertices nearest
+        to tissue points outside the skin at x (ray parity), how far (m) each must move out along
+        its normal to hold the farthest of them ``h`` inside, and those normals."""
+        from scipy.spatial import cKDTree
+
+        from ..mesh import vertex_normals
+        from .queries import RayParity
+
+        outside = np.flatnonzero(~RayParity(x, self.faces).inside(tissue))
+        if not len(outside):
+            return np.zeros(0, np.int64), np.zeros(0), np.zeros((0, 3))
+        _, v = cKDTree(x).query(tissue[outside], workers=2)
+        normal = vertex_normals(x, self.faces)[v]
+        beyond = np.einsum("ij,ij->i", tissue[outside] - x[v], normal)
+        far = beyond > COVER_BEYOND
+        v, normal = v[far], normal[far]
+        if not len(v):
+            return np.zeros(0, np.int64), np.zeros(0), np.zeros((0, 3))
+        out = beyond[far] + np.maximum(h[v], 0.0)
+        verts, inv = np.unique(v, return_inverse=True)
+        most = np.full(len(verts), -np.inf)
+        np.maximum.at(most, inv, out)
+        first = np.zeros(len(verts), np.int64)
+        first[inv[::-1]] = np.arange(len(v))[::-1]
+        return verts, most, normal[first]
 
     def _constrain(self, x: np.ndarray, query: FrameQuery, h: np.ndarray, q, rounds: int = 3):
         """Hard one-sided constraints after a solve: every vertex on its own side of the
@@ -527,14 +576,16 @@ class SkinModel:
         return best[1], best[2], rounds
 
     def _iterate(self, x: np.ndarray, query: FrameQuery, h: np.ndarray, eps1: float,
-                 eps2: float, iterations: int, q=None):
+                 eps2: float, iterations: int, q=None, cover: np.ndarray | None = None):
         """``iterations`` rounds of closest points -> solve, then the hard constraints; returns
         the positions and the final query (d_own, g_own, d_foreign, g_foreign)."""
         lu = self.factor(eps1, eps2)
         o, io = self.order, self.inverse_order
         q = q if q is not None else query(x)
-        for _ in range(iterations):
-            p = self._targets(x, q, h)
+        for it in range(iterations):
+            # cover tissue coming through the skin once the skin is near its solution (the
+            # starting guess leaves muscle outside it nearly everywhere)
+            p = self._targets(x, q, h, cover if it else None)
             rhs = (eps2 * self.mass)[:, None] * p
             x = lu.solve(rhs[o])[io]
             # the first solve moves the skin furthest; the later queries are local to it
@@ -564,7 +615,8 @@ class SkinModel:
             values = getattr(frame, "channel_values", None)
         h = self.thickness(thickness)
         rot, trans = frame.node_rotations, frame.node_translations
-        pose = self.tissue.pose(self._muscle_vertices(frame), rot, trans)
+        muscles = self._muscle_vertices(frame)
+        pose = self.tissue.pose(muscles, rot, trans)
         query = FrameQuery(self.binding, self.tissue, pose)
         x0 = self._lbs(rot, trans)
         q = query(x0)
@@ -576,7 +628,7 @@ class SkinModel:
             x = self._continue(frame, np.asarray(values, float), steps, h, eps1, eps2)
             iterations += (steps - 1) * ITERATIONS
             q = None
-        x, q = self._iterate(x, query, h, eps1, eps2, ITERATIONS, q)
+        x, q = self._iterate(x, query, h, eps1, eps2, ITERATIONS, q, cover=muscles)
         x, q, contact_rounds = self._untangle(x, query, h, q)
         d = np.minimum(q[0], q[2])
         iterations += ITERATIONS

@@ -36,6 +36,7 @@ from scipy import ndimage
 from scipy.spatial import cKDTree
 
 from ..mesh import vertex_normals
+from .fans import FanMeshes, FanPose
 
 # ------------------------------------------------------------------------------------------------
 # small vectorised geometry
@@ -246,7 +247,7 @@ class GridSDF:
 # the tissue: bone grids per node, muscle sections
 # ------------------------------------------------------------------------------------------------
 
-KIND_BONE, KIND_TUBE, KIND_SHEET = 0, 1, 2
+KIND_BONE, KIND_TUBE, KIND_SHEET, KIND_FAN = 0, 1, 2, 3
 
 #: entity ids of muscles start here (bones' entity is their node index)
 ENTITY_MUSCLE = 1000
@@ -369,15 +370,33 @@ class TissueModel:
         self.sheet_a = np.concatenate(pa) if pa else np.zeros(0, np.int64)
         self.sheet_b = np.concatenate(pb) if pb else np.zeros(0, np.int64)
         self.sheet_tris = np.concatenate(tris) if tris else np.zeros((0, 3), np.int64)
+        # fans as whole meshes (the per-frame distance to a fan, :mod:`.fans`)
+        self.fan_muscle = np.array([mi for mi, _ in sheet_rings], dtype=np.int64)
+        self.fans = FanMeshes([body.muscles[self.muscle_names[mi]].faces
+                               + self.vertex_start[mi] for mi in self.fan_muscle])
+        fan_of = np.full(len(self.muscle_names), -1, np.int64)
+        fan_of[self.fan_muscle] = np.arange(len(self.fan_muscle))
+        #: the fan (index into :attr:`fan_muscle`) of each sheet point
+        self.sheet_fan = fan_of[self.sheet_muscle] if len(self.sheet_muscle) else \
+            np.zeros(0, np.int64)
 
     def entity(self, kind: np.ndarray, prim: np.ndarray) -> np.ndarray:
         """The tissue each primitive belongs to: its node for bones, ``ENTITY_MUSCLE`` plus the
         muscle's index for muscle primitives."""
         out = np.asarray(prim).copy()
-        tube, sheet = kind == KIND_TUBE, kind == KIND_SHEET
+        tube, sheet, fan = kind == KIND_TUBE, kind == KIND_SHEET, kind == KIND_FAN
         out[tube] = ENTITY_MUSCLE + self.segment_muscle[prim[tube]]
         out[sheet] = ENTITY_MUSCLE + self.sheet_muscle[prim[sheet]]
+        out[fan] = ENTITY_MUSCLE + self.fan_muscle[prim[fan]]
         return out
+
+    def exact_fans(self, binding: Binding) -> Binding:
+        """``binding`` with each vertex's sheet points replaced by their fans as whole meshes
+        (:data:`KIND_FAN`, measured exactly per frame; :mod:`.fans`)."""
+        sheet = binding.kind == KIND_SHEET
+        kind = np.where(sheet, KIND_FAN, binding.kind)
+        prim = np.where(sheet, self.sheet_fan[np.where(sheet, binding.prim, 0)], binding.prim)
+        return Binding(binding.n_vertices, binding.vertex, kind, prim, binding.own)
 
     # -- per frame --------------------------------------------------------------------------
     def pose(self, muscle_vertices: np.ndarray, rotations: np.ndarray,
@@ -413,7 +432,7 @@ class TissueModel:
         radius = 1.2 * total / np.maximum(count, 1)
         half = 0.5 * np.abs(np.einsum("ij,ij->i", pa - pb, normal))  # thickness along normal
         return TissuePose(centre, e1, e2, a, b, sp, half, normal, radius, rotations,
-                          translations)
+                          translations, self.fans.pose(muscle_vertices))
 
     # -- pair distances -------------------------------------------------------------------------
     def bone_pairs(self, pose: TissuePose, points: np.ndarray, nodes: np.ndarray):
@@ -474,13 +493,18 @@ class TissueModel:
         g = (wn[:, None] * n + (out / np.maximum(tlen, 1e-12))[:, None] * tang)
         return rho - half, g / np.maximum(rho, 1e-12)[:, None]
 
+    @staticmethod
+    def fan_pairs(pose: TissuePose, points: np.ndarray, fans: np.ndarray):
+        """Signed distance and gradient from points (P, 3) to whole fan meshes (P,), exact."""
+        return pose.fans.pairs(points, fans)
+
     def pairs(self, pose: TissuePose, points: np.ndarray, kind: np.ndarray,
               prim: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Distances and gradients for mixed pairs (point, kind, primitive)."""
         d = np.empty(len(points))
         g = np.empty((len(points), 3))
         for k, fn in ((KIND_BONE, self.bone_pairs), (KIND_TUBE, self.tube_pairs),
-                      (KIND_SHEET, self.sheet_pairs)):
+                      (KIND_SHEET, self.sheet_pairs), (KIND_FAN, self.fan_pairs)):
             sel = np.flatnonzero(kind == k)
             if len(sel):
                 d[sel], g[sel] = fn(pose, points[sel], prim[sel])
@@ -515,6 +539,7 @@ class TissuePose:
     sheet_radius: np.ndarray  # (S,) radius of the patch each sheet point stands for
     rotations: np.ndarray  # (N, 3, 3)
     translations: np.ndarray  # (N, 3)
+    fans: FanPose  # the fan meshes (exact distances)
 
 
 # ------------------------------------------------------------------------------------------------
@@ -573,7 +598,7 @@ class Binding:
         out = {True: (np.full(self.n_vertices, np.inf), np.zeros((self.n_vertices, 3))),
                False: (np.full(self.n_vertices, np.inf), np.zeros((self.n_vertices, 3)))}
         fns = {KIND_BONE: model.bone_pairs, KIND_TUBE: model.tube_pairs,
-               KIND_SHEET: model.sheet_pairs}
+               KIND_SHEET: model.sheet_pairs, KIND_FAN: model.fan_pairs}
         if keep is not None and mask is not None:
             raise ValueError("keep needs every point queried (no mask)")
         distances = []
@@ -625,8 +650,8 @@ class FrameQuery:
     after a :meth:`refresh`: then a point that stays within :attr:`reach` of where it was at the
     refresh is queried against only those of its pairs that were within :attr:`margin` of its
     nearest one there, since no other pair can have become its nearest. (A primitive's distance
-    changes at most about as fast as the point moves, by up to a factor :data:`LIPSCHITZ` for
-    the fans' lenses, whose half thickness falls towards their rim; ``reach`` is ``margin``
+    changes at most about as fast as the point moves, up to a factor :data:`LIPSCHITZ` kept
+    for the tubes, whose radius changes along and around a segment; ``reach`` is ``margin``
     divided by twice that.) A point further from where it was is queried against all its pairs.
 
     Parameters
@@ -700,55 +725,71 @@ def candidate_pairs(model: TissueModel, pose: TissuePose, points: np.ndarray,
 # ------------------------------------------------------------------------------------------------
 
 
-def inside_points(points: np.ndarray, vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
-    """Which points (N, 3) lie inside the closed mesh: parity of the mesh's crossings of the ray
-    from each point towards +z, with the faces binned by their xy extent."""
-    lo, hi = vertices.min(0), vertices.max(0)
-    cand = np.flatnonzero(np.all((points >= lo) & (points <= hi), axis=1))
-    out = np.zeros(len(points), dtype=bool)
-    if not len(cand) or not len(faces):
+class RayParity:
+    """Which points lie inside one closed mesh: the parity of the mesh's crossings of the ray from
+    each point towards +z. The faces are binned once by the cells of a grid in the xy plane that
+    their xy extent overlaps, so a query tests each point against the faces of its cell only."""
+
+    def __init__(self, vertices: np.ndarray, faces: np.ndarray):
+        self.lo, self.hi = vertices.min(0), vertices.max(0)
+        self.tri = tri = vertices[faces]
+        self.n_faces = len(faces)
+        if not len(faces):
+            return
+        ext = (tri[:, :, :2].max(1) - tri[:, :, :2].min(1)).max(1)
+        self.cell = cell = max(float(np.median(ext)) * 1.5, 1e-4)
+        key_lo = np.floor((tri[:, :, :2].min(1) - self.lo[:2]) / cell).astype(np.int64)
+        key_hi = np.floor((tri[:, :, :2].max(1) - self.lo[:2]) / cell).astype(np.int64)
+        self.ncell = np.floor((self.hi[:2] - self.lo[:2]) / cell).astype(np.int64) + 1
+        ni = key_hi[:, 0] - key_lo[:, 0] + 1
+        nj = key_hi[:, 1] - key_lo[:, 1] + 1
+        counts = ni * nj
+        f = np.repeat(np.arange(len(faces)), counts)
+        k = np.arange(len(f)) - np.repeat(np.cumsum(counts) - counts, counts)
+        ckey = (key_lo[f, 0] + k // nj[f]) * self.ncell[1] + key_lo[f, 1] + k % nj[f]
+        order = np.argsort(ckey, kind="stable")
+        #: faces by cell (CSR): the faces of cell c are cell_faces[start[c]:start[c + 1]]
+        self.cell_faces = f[order]
+        self.start = np.searchsorted(ckey[order], np.arange(int(self.ncell.prod()) + 1))
+
+    def inside(self, points: np.ndarray) -> np.ndarray:
+        """Boolean (N,): which of the points (N, 3) lie inside."""
+        out = np.zeros(len(points), dtype=bool)
+        if not self.n_faces:
+            return out
+        cand = np.flatnonzero(np.all((points >= self.lo) & (points <= self.hi), axis=1))
+        if not len(cand):
+            return out
+        x = points[cand]
+        qk = np.floor((x[:, :2] - self.lo[:2]) / self.cell).astype(np.int64)
+        qkey = qk[:, 0] * self.ncell[1] + qk[:, 1]
+        s0, s1 = self.start[qkey], self.start[qkey + 1]
+        n = s1 - s0
+        pi = np.repeat(np.arange(len(x)), n)
+        ff = self.cell_faces[np.repeat(s0, n) + np.arange(n.sum()) - np.repeat(np.cumsum(n) - n,
+                                                                              n)]
+        tri = self.tri[ff]
+        a, b, c = tri[:, 0], tri[:, 1], tri[:, 2]
+        x = x[pi]
+
+        def edge(p0, p1):
+            return (p1[:, 0] - p0[:, 0]) * (x[:, 1] - p0[:, 1]) - (p1[:, 1] - p0[:, 1]) * (
+                x[:, 0] - p0[:, 0])
+
+        w0, w1, w2 = edge(b, c), edge(c, a), edge(a, b)
+        area = w0 + w1 + w2
+        hit = (((w0 > 0) & (w1 > 0) & (w2 > 0)) | ((w0 < 0) & (w1 < 0) & (w2 < 0)))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            z = (w0 * a[:, 2] + w1 * b[:, 2] + w2 * c[:, 2]) / area
+        hit &= z > x[:, 2]
+        crossings = np.bincount(pi[hit], minlength=len(cand))
+        out[cand] = (crossings & 1).astype(bool)
         return out
-    q = points[cand]
-    tri = vertices[faces]
-    ext = (tri[:, :, :2].max(1) - tri[:, :, :2].min(1)).max(1)
-    cell = max(float(np.median(ext)) * 1.5, 1e-4)
-    key_lo = np.floor((tri[:, :, :2].min(1) - lo[:2]) / cell).astype(np.int64)
-    key_hi = np.floor((tri[:, :, :2].max(1) - lo[:2]) / cell).astype(np.int64)
-    ncell = np.floor((hi[:2] - lo[:2]) / cell).astype(np.int64) + 1
-    qk = np.floor((q[:, :2] - lo[:2]) / cell).astype(np.int64)
-    qkey = qk[:, 0] * ncell[1] + qk[:, 1]
-    order = np.argsort(qkey, kind="stable")
-    skey = qkey[order]
-    # (face, cell) pairs
-    ni = key_hi[:, 0] - key_lo[:, 0] + 1
-    nj = key_hi[:, 1] - key_lo[:, 1] + 1
-    counts = ni * nj
-    f = np.repeat(np.arange(len(faces)), counts)
-    k = np.arange(len(f)) - np.repeat(np.cumsum(counts) - counts, counts)
-    ci = key_lo[f, 0] + k // nj[f]
-    cj = key_lo[f, 1] + k % nj[f]
-    ckey = ci * ncell[1] + cj
-    s0 = np.searchsorted(skey, ckey, "left")
-    s1 = np.searchsorted(skey, ckey, "right")
-    n = s1 - s0
-    ff = np.repeat(f, n)
-    pi = order[np.repeat(s0, n) + np.arange(n.sum()) - np.repeat(np.cumsum(n) - n, n)]
-    a, b, c = tri[ff, 0], tri[ff, 1], tri[ff, 2]
-    x = q[pi]
 
-    def edge(p0, p1):
-        return (p1[:, 0] - p0[:, 0]) * (x[:, 1] - p0[:, 1]) - (p1[:, 1] - p0[:, 1]) * (
-            x[:, 0] - p0[:, 0])
 
-    w0, w1, w2 = edge(b, c), edge(c, a), edge(a, b)
-    area = w0 + w1 + w2
-    hit = (((w0 > 0) & (w1 > 0) & (w2 > 0)) | ((w0 < 0) & (w1 < 0) & (w2 < 0)))
-    with np.errstate(divide="ignore", invalid="ignore"):
-        z = (w0 * a[:, 2] + w1 * b[:, 2] + w2 * c[:, 2]) / area
-    hit &= z > x[:, 2]
-    crossings = np.bincount(pi[hit], minlength=len(q))
-    out[cand] = (crossings & 1).astype(bool)
-    return out
+def inside_points(points: np.ndarray, vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """Which points (N, 3) lie inside the closed mesh (:class:`RayParity`)."""
+    return RayParity(vertices, faces).inside(points)
 
 
 def inside_depth(points: np.ndarray, meshes: list[tuple[np.ndarray, np.ndarray]]) -> np.ndarray:
@@ -763,6 +804,6 @@ def inside_depth(points: np.ndarray, meshes: list[tuple[np.ndarray, np.ndarray]]
     return depth
 
 
-__all__ = ["Binding", "FrameQuery", "GridSDF", "TissueModel", "TissuePose", "candidate_pairs",
+__all__ = ["Binding", "FrameQuery", "GridSDF", "RayParity", "TissueModel", "TissuePose", "candidate_pairs",
            "closest_on_triangles", "inside_depth", "inside_grid", "inside_points",
            "unsigned_distance"]
