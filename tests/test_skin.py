@@ -461,21 +461,28 @@ def test_frame_query_after_a_refresh_matches_the_full_query(body, model):
 
 
 def test_coverage_moves_the_skin_out_over_tissue_through_it(body, model):
-    """A tissue point 2 cm outside the skin along a vertex's normal makes that vertex (alone)
-    move out by 2 cm plus its thickness; one 2 mm out (within COVER_BEYOND) or inside does not."""
+    """A tissue point 2 cm outside the skin along a vertex's normal makes the COVER_NEAREST
+    vertices nearest to it move out along their normals until it is their thickness inside; a
+    point within COVER_BEYOND of the skin or inside it moves nothing."""
+    from scipy.spatial import cKDTree
+
     from muscletrace.mesh import vertex_normals as normals
-    from muscletrace.skin.film import COVER_BEYOND
+    from muscletrace.skin.film import COVER_BEYOND, COVER_NEAREST
 
     frame = body.frame(_pose(body))
     x = model.solve(frame).vertices
     h = model.thickness(0.006)
     n = normals(x, model.faces)
     v = int(np.argmax(x[:, 1]))  # the crown of the head
-    points = np.array([x[v] + 0.02 * n[v], x[v] + 0.5 * COVER_BEYOND * n[v], x[v] - 0.01 * n[v]])
-    verts, out, normal = model._coverage(x, points, h)
-    assert verts.tolist() == [v]
-    assert out[0] == pytest.approx(0.02 + h[v], abs=1e-9)
-    assert np.allclose(normal[0], n[v])
+    point = x[v] + 0.02 * n[v]
+    verts, out, normal = model._coverage(x, point[None], h)
+    _, near = cKDTree(x).query(point, k=COVER_NEAREST)
+    assert sorted(verts.tolist()) == sorted(near.tolist()) and v in verts
+    assert np.allclose(out, np.einsum("ij,ij->i", point - x[verts], n[verts]) + h[verts])
+    assert out[verts == v][0] == pytest.approx(0.02 + h[v], abs=1e-9)
+    assert np.allclose(normal, n[verts])
+    close = np.array([x[v] + 0.5 * COVER_BEYOND * n[v], x[v] - 0.01 * n[v]])
+    assert len(model._coverage(x, close, h)[0]) == 0
 
 
 def test_muscle_through_the_skin_is_covered(body, model, monkeypatch):

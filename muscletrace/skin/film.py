@@ -100,6 +100,9 @@ CONTACT_FLOOR = 0.0001
 #: covered (:meth:`SkinModel._coverage`): the skin there moves out over it
 COVER_BEYOND = 0.003
 
+#: ... by this many skin vertices nearest to each such tissue point
+COVER_NEAREST = 4
+
 #: rounds of the self-contact pass (crossing sheets pushed apart, then the tissue constraints)
 CONTACT_ROUNDS = 4
 
@@ -483,9 +486,10 @@ class SkinModel:
         return p
 
     def _coverage(self, x: np.ndarray, tissue: np.ndarray, h: np.ndarray):
-        """Where tissue comes through the skin between its vertices: the skin vertices nearest
-        to tissue points outside the skin at x (ray parity), how far (m) each must move out along
-        its normal to hold the farthest of them ``h`` inside, and those normals."""
+        """Where tissue comes through the skin between its vertices: the :data:`COVER_NEAREST`
+        skin vertices nearest to each tissue point outside the skin at x (ray parity) that lies
+        more than :data:`COVER_BEYOND` beyond them, how far (m) each must move out along its
+        normal to hold the farthest of them ``h`` inside, and those normals."""
         from scipy.spatial import cKDTree
 
         from ..mesh import vertex_normals
@@ -494,9 +498,11 @@ class SkinModel:
         outside = np.flatnonzero(~RayParity(x, self.faces).inside(tissue))
         if not len(outside):
             return np.zeros(0, np.int64), np.zeros(0), np.zeros((0, 3))
-        _, v = cKDTree(x).query(tissue[outside], workers=2)
+        _, v = cKDTree(x).query(tissue[outside], k=COVER_NEAREST, workers=2)
+        v = v.reshape(len(outside), -1).ravel()
+        points = np.repeat(tissue[outside], COVER_NEAREST, axis=0)
         normal = vertex_normals(x, self.faces)[v]
-        beyond = np.einsum("ij,ij->i", tissue[outside] - x[v], normal)
+        beyond = np.einsum("ij,ij->i", points - x[v], normal)
         far = beyond > COVER_BEYOND
         v, normal = v[far], normal[far]
         if not len(v):
