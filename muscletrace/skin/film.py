@@ -31,10 +31,10 @@ a hard one-sided projection keeps every vertex out of the tissue (METHOD.md §3b
 
 The distance term sees the tissue from the skin's vertices only, so a muscle can come out
 through the skin between them (a shortened, thickened deltoid under a raised arm). From the
-second iteration on, muscle vertices outside the skin (ray parity) more than
-:data:`COVER_BEYOND` beyond the nearest skin vertex move that vertex's target out along its
-normal, to hold them its thickness inside; not where two skins press together, where the
-contact rule decides.
+second iteration on, a muscle vertex outside the skin (ray parity) more than
+:data:`COVER_BEYOND` beyond the nearest skin vertices moves the targets of the
+:data:`COVER_NEAREST` nearest out along their normals, to hold it their thickness inside; not
+where two skins press together, where the contact rule decides.
 
 Optionally (``continuation=True``) a pose is reached from the bind pose in steps of at most 35°
 per joint, each carrying the last solution by the bones' incremental motion before re-solving.
@@ -62,11 +62,12 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy import sparse
 from scipy.sparse import linalg as sla
+from scipy.spatial import cKDTree
 
-from ..mesh import Mesh, cross3, is_closed_oriented, vertex_adjacency
+from ..mesh import Mesh, cross3, is_closed_oriented, vertex_adjacency, vertex_normals
 from .contact import CrossingTracker, SelfContact
-from .queries import (KIND_BONE, KIND_SHEET, KIND_TUBE, Binding, FrameQuery, TissueModel,
-                      candidate_pairs)
+from .queries import (KIND_BONE, KIND_SHEET, KIND_TUBE, Binding, FrameQuery, RayParity,
+                      TissueModel, candidate_pairs)
 from .rest import RestSkin, resolution, rest_skin
 
 log = logging.getLogger(__name__)
@@ -490,11 +491,6 @@ class SkinModel:
         skin vertices nearest to each tissue point outside the skin at x (ray parity) that lies
         more than :data:`COVER_BEYOND` beyond them, how far (m) each must move out along its
         normal to hold the farthest of them ``h`` inside, and those normals."""
-        from scipy.spatial import cKDTree
-
-        from ..mesh import vertex_normals
-        from .queries import RayParity
-
         outside = np.flatnonzero(~RayParity(x, self.faces).inside(tissue))
         if not len(outside):
             return np.zeros(0, np.int64), np.zeros(0), np.zeros((0, 3))
