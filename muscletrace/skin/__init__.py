@@ -121,13 +121,14 @@ def exposed_tissue(skin: Mesh, meshes: dict[str, Mesh]) -> dict[str, tuple[float
     farthest lies outside (m). It sees what ``max_penetration`` (skin vertices inside tissue)
     does not: a muscle coming through between the skin's vertices. Inside is by ray parity, which
     is only approximate where the skin crosses itself."""
-    from .queries import face_tree, inside_points, unsigned_distance
+    from .queries import RayParity, face_tree, unsigned_distance
 
     surface = [(skin.vertices, skin.faces)]
-    tree = None  # the skin's face tree, built once for all the meshes
+    parity = RayParity(skin.vertices, skin.faces)  # built once for all the meshes ...
+    tree = None  # ... as is the skin's face tree
     out = {}
     for name, m in meshes.items():
-        outside = ~inside_points(m.vertices, skin.vertices, skin.faces)
+        outside = ~parity.inside(m.vertices)
         if outside.any():
             tree = tree or face_tree(surface)
             far = unsigned_distance(m.vertices[outside], surface, limit=1.0, tree=tree)

@@ -189,8 +189,8 @@ class CrossingTracker:
             return self.pairs
         c = self.contact
         near = c.near_vertices(x, among=idx)
-        faces = c.faces[self.pairs.ravel()].ravel() if len(self.pairs) else near[:0]
-        verts = np.union1d(near, faces)
+        corners = c.faces[self.pairs.ravel()].ravel() if len(self.pairs) else near[:0]
+        verts = np.union1d(near, corners)
         if not len(verts):
             self.pairs = np.zeros((0, 2), np.int64)
             return self.pairs

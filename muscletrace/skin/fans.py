@@ -9,10 +9,11 @@ the arm across the chest): the skin sank into them there. So the skin is bound t
 whole (the fans its vertex comes near in any binding pose), and per frame the distance is taken
 to the fan's triangle mesh itself:
 
-- per fan and frame, a k-d tree over the face centroids; a point's candidates are the
-  :data:`CANDIDATES` faces with the nearest centroids (as the exact checks against the tissue
-  do, :func:`.queries.unsigned_distance`);
-- the exact point-triangle distance to each (Ericson's closest point, vectorised);
+- per fan and frame, a k-d tree over :data:`SAMPLES` points on each face; a point's candidates
+  are the faces of its :data:`CANDIDATES` nearest samples (a long thin face is found from
+  anywhere along it, which the nearest centroids miss);
+- the exact point-triangle distance to each (Ericson's closest point, vectorised), the least
+  one kept; points further than :data:`FAR` from every sample keep the nearest sample's;
 - inside or outside by the parity of the fan mesh's crossings along a ray
   (:class:`.queries.RayParity`), as the exact checks against the tissue decide it; the fan
   meshes fold over themselves near their insertions, where the pseudonormal of the closest
@@ -51,7 +52,7 @@ SIGN_BAND = 0.08
 
 @dataclass
 class FanPose:
-    """One frame's fan meshes: per fan its face corners, centroid tree and inside test."""
+    """One frame's fan meshes: per fan its face corners, sample tree and inside test."""
 
     corners: list  # per fan (F, 3, 3)
     trees: list  # per fan a k-d tree over points sampled on its faces ...
@@ -61,7 +62,7 @@ class FanPose:
     def pairs(self, points: np.ndarray, fans: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Signed distance (P,), negative inside, and unit gradient (P, 3) from points (P, 3) to
         the fans ``fans`` (P,) (indices into this pose's fans)."""
-        from .queries import closest_on_triangles
+        from .queries import closest_on_triangles, first_min
 
         d = np.empty(len(points))
         g = np.empty((len(points), 3))
@@ -91,11 +92,7 @@ class FanPose:
                 cp, _ = closest_on_triangles(q, tri[:, 0], tri[:, 1], tri[:, 2])
                 wq = q - cp
                 dq = np.sqrt(dot3(wq, wq))
-                start = np.flatnonzero(np.r_[True, row[1:] != row[:-1]])
-                dmin = np.minimum.reduceat(dq, start)
-                hit = np.flatnonzero(dq == dmin[row])
-                best = np.empty(len(near), np.int64)
-                best[row[hit][::-1]] = hit[::-1]  # the first of equal distances
+                _, best = first_min(dq, np.flatnonzero(np.r_[True, row[1:] != row[:-1]]), row)
                 w[near] = wq[best]
                 dist[near] = dq[best]
                 tri = tri[best]
@@ -119,29 +116,26 @@ class FanMeshes:
     """
 
     def __init__(self, faces: list[np.ndarray]):
-        self.vertices, self.faces = [], []
+        self.vertices, self.faces, self.sample_face = [], [], []
         for f in faces:
             verts, local = np.unique(np.asarray(f, np.int64), return_inverse=True)
             self.vertices.append(verts)
             self.faces.append(local.reshape(-1, 3))
-
-    def __len__(self) -> int:
-        return len(self.faces)
+            #: the face of each sample (samples are laid out face by face)
+            self.sample_face.append(np.repeat(np.arange(len(self.faces[-1])), len(SAMPLES)))
 
     def pose(self, muscle_vertices: np.ndarray) -> FanPose:
         """The fans at one frame, from all muscle meshes' vertices concatenated."""
         from .queries import RayParity
 
-        corners, trees, sample_face, parity = [], [], [], []
+        corners, trees, parity = [], [], []
         for verts, faces in zip(self.vertices, self.faces):
             v = muscle_vertices[verts]
             tri = v[faces]
             corners.append(tri)
-            samples = np.einsum("sk,fkj->fsj", SAMPLES, tri).reshape(-1, 3)
-            trees.append(cKDTree(samples))
-            sample_face.append(np.repeat(np.arange(len(faces)), len(SAMPLES)))
+            trees.append(cKDTree(np.einsum("sk,fkj->fsj", SAMPLES, tri).reshape(-1, 3)))
             parity.append(RayParity(v, faces))
-        return FanPose(corners, trees, sample_face, parity)
+        return FanPose(corners, trees, self.sample_face, parity)
 
 
 __all__ = ["CANDIDATES", "FAR", "SIGN_BAND", "FanMeshes", "FanPose"]

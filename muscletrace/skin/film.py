@@ -464,6 +464,14 @@ class SkinModel:
         s = np.clip((d_foreign + d_own) / np.maximum(h_f + h_o, 1e-6), 0.0, 1.0)
         return d_foreign - d_own - (h_f - h_o) * s
 
+    def _pressed(self, q, h: np.ndarray, phi: np.ndarray | None = None) -> np.ndarray:
+        """Where the skin is pressed against another part of the body: a foreign tissue faces
+        the vertex's own across it and the vertex is within twice :attr:`gap` of their contact
+        surface (``phi``, from :meth:`_phi`, computed when not given)."""
+        do, go, df, gf = q
+        phi = self._phi(do, df, h) if phi is None else phi
+        return _facing(go, gf, df) & (phi < 2.0 * self.gap)
+
     def _targets(self, x: np.ndarray, q, h: np.ndarray,
                  cover: np.ndarray | None = None) -> np.ndarray:
         """Target points p for the solve: each vertex's closest point on its own tissue's offset
@@ -480,7 +488,7 @@ class SkinModel:
         if cover is not None:
             v, out, normal = self._coverage(x, cover, h)
             # not where two skins press together (a crease): there the contact rule decides
-            free = ~(_facing(go, gf, df) & (self._phi(do, df, h) < 2.0 * self.gap))[v]
+            free = ~self._pressed(q, h)[v]
             v, out, normal = v[free], out[free], normal[free]
             short = out - np.einsum("ij,ij->i", p[v] - x[v], normal)
             p[v] += np.maximum(short, 0.0)[:, None] * normal
@@ -522,7 +530,7 @@ class SkinModel:
             do, go, df, gf = q
             gphi = gf - go
             phi = self._phi(do, df, h)
-            pressed = _facing(go, gf, df) & (phi < 2.0 * self.gap)
+            pressed = self._pressed(q, h, phi)
             contact = pressed & (phi < self.gap)
             floor = np.where(pressed, CONTACT_FLOOR, free_floor)
             dn = np.minimum(do, df)

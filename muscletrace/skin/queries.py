@@ -47,6 +47,17 @@ def _dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.einsum("...i,...i->...", a, b)
 
 
+def first_min(values: np.ndarray, start: np.ndarray,
+              run: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Per run of ``values`` (runs begin at the indices ``start``; ``run`` is each value's run):
+    the least value and the index of its first occurrence."""
+    least = np.minimum.reduceat(values, start)
+    pos = np.flatnonzero(values == least[run])
+    first = np.empty(len(start), dtype=np.int64)
+    first[run[pos][::-1]] = pos[::-1]
+    return least, first
+
+
 def closest_on_triangles(p: np.ndarray, a: np.ndarray, b: np.ndarray,
                          c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Closest points on triangles (a, b, c) to points p, all (N, 3), and their barycentric
@@ -584,6 +595,14 @@ class Binding:
         self.prim = np.concatenate([g[3] for g in groups])
 
     @classmethod
+    def _from_groups(cls, n_vertices: int, groups: list) -> Binding:
+        """A binding of ready groups (kind, own, vertex, prim), each sorted by vertex."""
+        out = cls.__new__(cls)
+        out.n_vertices = n_vertices
+        out._set_groups(groups)
+        return out
+
+    @classmethod
     def from_pairs(cls, n_vertices: int, vertex, kind, prim, own=None) -> Binding:
         return cls(n_vertices, np.asarray(vertex), np.asarray(kind), np.asarray(prim), own)
 
@@ -617,10 +636,7 @@ class Binding:
             d, g = fns[kind](pose, points[v], p)
             if keep is not None:
                 distances.append(d)
-            dk = np.minimum.reduceat(d, start)
-            pos = np.flatnonzero(d == dk[gid])
-            first = np.empty(len(start), dtype=np.int64)
-            first[gid[pos][::-1]] = pos[::-1]
+            dk, first = first_min(d, start, gid)
             better = dk < dmin[gv]
             dmin[gv[better]] = dk[better]
             grad[gv[better]] = g[first[better]]
@@ -631,10 +647,7 @@ class Binding:
         for (kind, is_own, v, p, *_), d in zip(self.groups, distances):
             near = d <= out[is_own][0][v] + keep
             groups.append((kind, is_own, v[near], p[near]))
-        active = Binding.__new__(Binding)
-        active.n_vertices = self.n_vertices
-        active._set_groups(groups)
-        return q, active
+        return q, Binding._from_groups(self.n_vertices, groups)
 
     def nearest(self, model: TissueModel, pose: TissuePose,
                 points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -804,6 +817,6 @@ def inside_depth(points: np.ndarray, meshes: list[tuple[np.ndarray, np.ndarray]]
     return depth
 
 
-__all__ = ["Binding", "FrameQuery", "GridSDF", "RayParity", "TissueModel", "TissuePose", "candidate_pairs",
-           "closest_on_triangles", "inside_depth", "inside_grid", "inside_points",
-           "unsigned_distance"]
+__all__ = ["Binding", "FrameQuery", "GridSDF", "RayParity", "TissueModel", "TissuePose",
+           "candidate_pairs", "closest_on_triangles", "first_min", "inside_depth", "inside_grid",
+           "inside_points", "unsigned_distance"]
