@@ -227,7 +227,8 @@ def test_rest_skin_is_cached_on_disk(model, body):
 
 
 def test_regional_thickness(model, body):
-    """Thicker over the face, belly and buttocks, thinner over the shins and hands."""
+    """Thicker over the cheeks, chin, belly and buttocks, thinner over the nose, eyelids, ears,
+    crown, shins and hands."""
     from muscletrace.skin.rest import thickness_factor
 
     frame = body.frame(model.rest.bind_values)
@@ -239,10 +240,66 @@ def test_regional_thickness(model, body):
         return thickness_factor(np.array([trans[n] + rot[n] @ np.array(local)]), sk, rot,
                                 trans)[0]
 
-    assert at("head", [0, 0, 0.085]) > 1.5 and at("lumbar", [0, 0.02, 0.15]) > 2.0
+    assert at("head", [-0.045, -0.01, 0.07]) > 1.2 and at("head", [0, -0.085, 0.1]) > 1.15
+    assert at("head", [0, -0.003, 0.127]) < 0.7 and at("head", [0.031, 0.03, 0.1]) < 0.5
+    assert at("head", [0.07, 0.012, -0.006]) < 0.5 and at("head", [0, 0.12, 0]) < 0.7
+    assert at("lumbar", [0, 0.02, 0.15]) > 2.0
     assert at("pelvis", [-0.08, -0.12, -0.11]) > 2.0
     assert at("knee_r", [0, -0.22, 0.035]) < 0.7 and at("wrist_l", [-0.03, -0.09, 0.01]) < 0.7
     assert at("thorax", [0.0, 0.1, -0.1]) == pytest.approx(1.0)
+
+
+def test_fillers_mirrored_and_turned(body):
+    """``_r`` ellipsoid fillers get a left twin (x -> -x, still outward), and ``rotate`` turns an
+    ellipsoid: the nasal dorsum's long axis runs down and forward, 37° from the vertical."""
+    from muscletrace.mesh import signed_volume
+    from muscletrace.skin.rest import _thickness_data, bind_values, filler_meshes
+
+    frame = body.frame(bind_values(body.skeleton))
+    specs = _thickness_data()["fillers"]
+    meshes = filler_meshes(body, frame)
+    names = [n for spec in specs for n in ([spec["name"]] + (["l"] if spec["name"].endswith("_r")
+                                                             and "hull" not in spec else []))]
+    assert len(meshes) == len(names)
+    n = body.skeleton.node_index["head"]
+    rot, trans = frame.node_rotations[n], frame.node_translations[n]
+    i = names.index("eyeball_r")
+    right, left = ((v - trans) @ rot for v, _ in meshes[i:i + 2])
+    assert np.allclose(right.mean(0), [-0.031, 0.03, 0.09], atol=1e-4)
+    assert np.allclose(left.mean(0), [0.031, 0.03, 0.09], atol=1e-4)
+    assert signed_volume(*meshes[i]) > 0 and signed_volume(*meshes[i + 1]) > 0
+    v = (meshes[names.index("nasal_dorsum")][0] - trans) @ rot
+    c = v - v.mean(0)
+    axis = np.linalg.eigh(c.T @ c)[1][:, -1]
+    t = np.radians(-37.0)
+    assert abs(abs(axis @ [0.0, np.cos(t), np.sin(t)]) - 1.0) < 1e-6
+
+
+def _face_profile(body, skin):
+    """Skin depths (m, along the head's +z) at head-local (x, y) points of the face, by rays cast
+    from the front."""
+    frame = body.frame(skin.bind_values)
+    n = body.skeleton.node_index["head"]
+    rot, trans = frame.node_rotations[n], frame.node_translations[n]
+    tm = trimesh.Trimesh((skin.vertices - trans) @ rot, skin.faces, process=False)
+    points = {"nose_tip": (0, -0.01), "nasion": (0, 0.04), "eye_r": (-0.031, 0.03),
+              "eye_l": (0.031, 0.03), "brow_r": (-0.031, 0.05), "upper_lip": (0, -0.04),
+              "below_lips": (0, -0.07)}
+    out = {}
+    for name, (x, y) in points.items():
+        loc, _, _ = tm.ray.intersects_location([[x, y, 0.5]], [[0, 0, -1]])
+        out[name] = float(loc[:, 2].max())
+    return out
+
+
+def test_the_face_has_relief(model, body):
+    """The rest skin keeps the face's relief (coarse: measured 18 mm from the nasion to the nose
+    tip, 28-31 mm from the eyes; the upper lip 8 mm in front of the skin below the lips); the
+    whole-body closing alone gave an egg (0 and 8 mm)."""
+    z = _face_profile(body, model.rest)
+    assert z["nose_tip"] - z["nasion"] > 0.012
+    assert z["nose_tip"] - max(z["eye_r"], z["eye_l"]) > 0.02
+    assert z["upper_lip"] - z["below_lips"] > 0.004
 
 
 # -- the film -------------------------------------------------------------------------------------
@@ -587,10 +644,27 @@ def test_every_bundled_frame(body, model, path):
 
 @pytest.mark.slow
 def test_default_resolution_rest_skin(body):
+    """The default rest skin: closed, 30k-60k vertices, its face refined to about half the edge
+    length of the body (measured 3.8 against 7.6 mm) and in relief: the nose 21 mm in front of the
+    nasion, the eyes 5.5 mm behind the brow, the upper lip 8 mm in front of the skin below the
+    lips."""
     from muscletrace.skin.film import SkinModel
 
     m = SkinModel.get(body, "default")
     assert 30000 <= len(m.rest.vertices) <= 60000 and is_closed_oriented(m.rest.faces)
+    assert count_self_intersections(m.rest.vertices, m.rest.faces) == 0
+    frame = body.frame(m.rest.bind_values)
+    n = body.skeleton.node_index["head"]
+    local = (m.rest.vertices - frame.node_translations[n]) @ frame.node_rotations[n]
+    centre = local[m.rest.faces].mean(1)
+    face = (centre[:, 2] > 0.06) & (np.abs(centre[:, 0]) < 0.05) & (np.abs(centre[:, 1]) < 0.08)
+    edge = np.linalg.norm(m.rest.vertices[m.rest.faces[:, 0]] - m.rest.vertices[m.rest.faces[:, 1]],
+                          axis=1)
+    assert np.median(edge[face]) < 0.6 * np.median(edge[np.linalg.norm(centre, axis=1) > 0.3])
+    z = _face_profile(body, m.rest)
+    assert z["nose_tip"] - z["nasion"] > 0.015
+    assert z["brow_r"] - max(z["eye_r"], z["eye_l"]) > 0.003
+    assert z["upper_lip"] - z["below_lips"] > 0.005
     _, st = skin_for_frame(body, body.frame(_pose(body)), resolution="default")
     assert st["watertight"]
 

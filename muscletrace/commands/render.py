@@ -50,7 +50,7 @@ def register(subparsers) -> None:
     p.add_argument("--look", choices=LOOK_NAMES, default="anatomy",
                    help="anatomy (bones + muscles), skin, xray (through a translucent skin)")
     p.add_argument("--skin-resolution", choices=SKIN_RESOLUTIONS, default=None,
-                   help="skin mesh for the skin and xray looks: default (about 40k vertices) or "
+                   help="skin mesh for the skin and xray looks: default (about 43k vertices) or "
                         "coarse (about 7k); default: coarse for the ci preset, else default")
     p.add_argument("--variant", choices=VARIANT_NAMES, default="auto",
                    help="Mitsuba variant (auto: cuda_ad_rgb, else llvm_ad_rgb, else scalar_rgb)")

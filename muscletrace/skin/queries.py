@@ -196,13 +196,17 @@ class GridSDF:
     @classmethod
     def from_meshes(cls, meshes: list[tuple[np.ndarray, np.ndarray]], spacing: float,
                     band: float, margin: float | None = None,
-                    near_band: float = 0.012) -> GridSDF:
+                    near_band: float = 0.012, box=None) -> GridSDF:
         """The signed distance to the union of closed meshes on a grid covering them plus
-        ``margin`` (default ``band``). The origin is offset by an irrational fraction of the
-        spacing so that no grid column passes exactly through a mesh vertex or edge."""
+        ``margin`` (default ``band``), or covering ``box`` (lo, hi) when given. The origin is
+        offset by an irrational fraction of the spacing so that no grid column passes exactly
+        through a mesh vertex or edge."""
         margin = band if margin is None else margin
-        lo = np.min([v.min(0) for v, _ in meshes], axis=0) - margin
-        hi = np.max([v.max(0) for v, _ in meshes], axis=0) + margin
+        if box is None:
+            lo = np.min([v.min(0) for v, _ in meshes], axis=0) - margin
+            hi = np.max([v.max(0) for v, _ in meshes], axis=0) + margin
+        else:
+            lo, hi = (np.asarray(b, float) for b in box)
         origin = lo + spacing * np.array([0.1234567, 0.2718281, 0.3141592])
         shape = tuple(int(n) for n in np.ceil((hi - origin) / spacing).astype(int) + 1)
         inside = np.zeros(shape, dtype=bool)
@@ -211,6 +215,8 @@ class GridSDF:
         # exact distances near the surface, distance to the nearest surface voxel further out
         seed = np.zeros(shape, dtype=bool)
         pts = np.concatenate([np.concatenate([v, v[f].mean(1)]) for v, f in meshes])
+        if box is not None:
+            pts = pts[np.all((pts > lo - near_band) & (pts < hi + near_band), axis=1)]
         idx = np.clip(np.rint((pts - origin) / spacing).astype(np.int64), 0, np.array(shape) - 1)
         seed[idx[:, 0], idx[:, 1], idx[:, 2]] = True
         far = ndimage.distance_transform_edt(~seed) * spacing

@@ -9,8 +9,10 @@ the thighs, so the hands' skin does not fuse with the thighs'):
    and Mathematical Morphology*, 1982), the rolling-ball picture of a membrane spanning the gaps
    between muscles: each body part (:data:`PARTS`) is closed on its own, with a radius of 3-4 cm,
    so that no two limbs fuse, and the whole body with :data:`CLOSING_RADIUS`; soft-tissue
-   fillers (the thoracic and abdominal organs, the throat) from ``thickness.yaml`` join the
-   tissue first;
+   fillers from ``thickness.yaml`` join the tissue first (the thoracic and abdominal organs, the
+   throat; the face's eyes, nose, lips, tongue, cheeks and ears). In the *relief* regions of
+   ``thickness.yaml`` (the face) the whole-body closing fades out and only the head's own 6 mm
+   closing applies, so the nose, brow, eye sockets and lips are not spanned over;
 3. the closed tissue is offset by the regional soft-tissue thickness ``t0·f(x)``, where ``t0``
    is the default ``body.skin.thickness`` and ``f`` the regional factor of
    ``skin/data/thickness.yaml``;
@@ -18,7 +20,11 @@ the thighs, so the hands' skin does not fuse with the thighs'):
    in scikit-image) at the grid spacing that gives the resolution's vertex count, the largest
    component is kept, and the triangles are made well shaped by tangential relaxation with
    re-projection onto the iso-surface and Delaunay edge flips (Botsch & Kobbelt, "A remeshing
-   approach to multiresolution modeling", SGP 2004, without the topological operations).
+   approach to multiresolution modeling", SGP 2004, without the topological operations);
+5. where the resolution sets :attr:`Resolution.relief_spacing` (the default one), the triangles
+   in the relief regions are split in four (red-green refinement, :mod:`.refine`) and their
+   vertices put on a field of that spacing there: the face gets about half the edge length of
+   the body (3.8 against 7.6 mm), the few thousand extra vertices where the eye looks first.
 
 The result is cached in memory and on disk (``$XDG_CACHE_HOME/muscletrace``, keyed by a hash of
 everything it depends on), so the command line starts quickly after the first build.
@@ -45,7 +51,7 @@ from .queries import GridSDF
 log = logging.getLogger(__name__)
 
 #: bump when the construction changes, so stale disk caches are ignored
-VERSION = 4
+VERSION = 5
 
 #: the soft-tissue thickness the rest skin is built with (``SkinSettings().thickness``)
 REFERENCE_THICKNESS = 0.006
@@ -59,16 +65,19 @@ BIND_POSE = {"shoulder_r.abduction": 6.0, "shoulder_l.abduction": 6.0}
 
 @dataclass(frozen=True)
 class Resolution:
-    """A skin resolution: target vertex count, field grid spacing and bone grid spacing (m)."""
+    """A skin resolution: target vertex count (before the relief regions are refined), field
+    grid spacing and bone grid spacing (m); ``relief_spacing``: the field spacing of the relief
+    regions (the face), whose triangles are split in four, or None to leave them alone."""
 
     name: str
     vertices: int
     field_spacing: float
     bone_spacing: float
+    relief_spacing: float | None = None
 
 
 RESOLUTIONS = {
-    "default": Resolution("default", 40000, 0.004, 0.003),
+    "default": Resolution("default", 40000, 0.004, 0.003, 0.002),
     "coarse": Resolution("coarse", 7000, 0.006, 0.004),
 }
 
@@ -117,19 +126,19 @@ def _thickness_data() -> dict:
         "data/thickness.yaml").read_text("utf-8"))
 
 
-@cache
-def thickness_regions() -> tuple[Region, ...]:
-    """The packaged thickness regions (right-side ones mirrored to the left)."""
+def _regions(key: str, factor: bool) -> tuple[Region, ...]:
+    """The packaged ellipsoids under ``key`` of ``thickness.yaml`` (right-side ones mirrored to
+    the left); ``factor``: whether each carries a thickness factor (else 1)."""
     path = "muscletrace/skin/data/thickness.yaml"
-    data = _thickness_data()
+    allowed = _REGION_KEYS if factor else _REGION_KEYS - {"factor"}
     out = []
-    for i, spec in enumerate(data.get("regions", [])):
-        unknown = set(spec) - _REGION_KEYS
+    for i, spec in enumerate(_thickness_data().get(key, [])):
+        unknown = set(spec) - allowed
         if unknown:
             raise UserError(f"unknown key {sorted(unknown)[0]!r}", file=path,
-                            key=f"regions[{i}]")
+                            key=f"{key}[{i}]")
         region = Region(spec["name"], spec["node"], np.array(spec["centre"], float),
-                        np.array(spec["radii"], float), float(spec["factor"]),
+                        np.array(spec["radii"], float), float(spec.get("factor", 1.0)),
                         float(spec.get("fade", 1.6)))
         out.append(region)
         if region.name.endswith("_r"):
@@ -139,11 +148,53 @@ def thickness_regions() -> tuple[Region, ...]:
     return tuple(out)
 
 
-def _ellipsoid(centre: np.ndarray, radii: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+@cache
+def thickness_regions() -> tuple[Region, ...]:
+    """The packaged thickness regions (right-side ones mirrored to the left)."""
+    return _regions("regions", factor=True)
+
+
+@cache
+def relief_regions() -> tuple[Region, ...]:
+    """The packaged relief regions, where the whole-body closing fades out."""
+    return _regions("relief", factor=False)
+
+
+def _weight(region: Region, points: np.ndarray, skeleton, rotations: np.ndarray,
+            translations: np.ndarray) -> np.ndarray:
+    """How much (0..1) of ``region`` applies at world points (N, 3): 1 inside its ellipsoid,
+    fading smoothly to 0 at ``fade`` times its radii."""
+    n = skeleton.node_index[region.node]
+    local = (points - translations[n]) @ rotations[n]
+    s = np.linalg.norm((local - region.centre) / region.radii, axis=1)
+    w = np.clip((region.fade - s) / (region.fade - 1.0), 0.0, 1.0)
+    return w * w * (3 - 2 * w)  # smoothstep
+
+
+def _rotation(degrees) -> np.ndarray:
+    """The rotation by ``degrees`` [x, y, z] about the x, then the y, then the z axis."""
+    m = np.eye(3)
+    for axis, angle in enumerate(np.radians(np.asarray(degrees, float))):
+        c, s = np.cos(angle), np.sin(angle)
+        i, j = [a for a in range(3) if a != axis]
+        r = np.eye(3)
+        r[i, i] = r[j, j] = c
+        r[j, i], r[i, j] = s, -s
+        if axis == 1:  # about y: z -> x is the positive sense
+            r = r.T
+        m = r @ m
+    return m
+
+
+def _ellipsoid(centre: np.ndarray, radii: np.ndarray,
+               rotate=None) -> tuple[np.ndarray, np.ndarray]:
     import trimesh
 
     sphere = trimesh.creation.icosphere(subdivisions=3)
-    return np.asarray(sphere.vertices) * radii + centre, np.asarray(sphere.faces, np.int64)
+    v = np.asarray(sphere.vertices) * radii
+    if rotate is not None:
+        v = v @ _rotation(rotate).T
+    return v + centre, np.asarray(sphere.faces, np.int64)
 
 
 def _hull(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -183,9 +234,16 @@ def filler_meshes(body, frame) -> list[tuple[np.ndarray, np.ndarray]]:
                 pts.append(local[keep] @ frame.node_rotations[n].T + frame.node_translations[n])
             out.append(_hull(np.concatenate(pts)))
         else:
-            n = body.skeleton.node_index[spec["node"]]
-            v, f = _ellipsoid(np.array(spec["centre"], float), np.array(spec["radii"], float))
-            out.append((v @ frame.node_rotations[n].T + frame.node_translations[n], f))
+            v, f = _ellipsoid(np.array(spec["centre"], float), np.array(spec["radii"], float),
+                              spec.get("rotate"))
+            sides = [(spec["node"], v)]
+            if spec["name"].endswith("_r"):
+                sides.append((mirror_name(spec["node"]), mirror_points(v)))
+            for i, (node, local) in enumerate(sides):
+                n = body.skeleton.node_index[node]
+                faces = f[:, ::-1] if i else f  # a mirror image turns the faces inside out
+                out.append((local @ frame.node_rotations[n].T + frame.node_translations[n],
+                            np.ascontiguousarray(faces)))
     return out
 
 
@@ -196,12 +254,7 @@ def thickness_factor(points: np.ndarray, skeleton, rotations: np.ndarray,
     up = np.zeros(len(points))
     down = np.zeros(len(points))
     for r in thickness_regions():
-        n = skeleton.node_index[r.node]
-        local = (points - translations[n]) @ rotations[n]
-        s = np.linalg.norm((local - r.centre) / r.radii, axis=1)
-        w = np.clip((r.fade - s) / (r.fade - 1.0), 0.0, 1.0)
-        w = w * w * (3 - 2 * w)  # smoothstep
-        dev = w * (r.factor - 1.0)
+        dev = _weight(r, points, skeleton, rotations, translations) * (r.factor - 1.0)
         up = np.maximum(up, dev)
         down = np.minimum(down, dev)
     return 1.0 + up + down
@@ -319,9 +372,11 @@ def _neighbour_mean(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
 
 
 def relax_on_field(vertices: np.ndarray, faces: np.ndarray, field: GridSDF,
-                   iterations: int = 12) -> tuple[np.ndarray, np.ndarray]:
-    """Tangential relaxation towards the area-weighted centroids of each vertex's faces,
-    re-projected onto the zero level of ``field`` after each step, with Delaunay flips.
+                   iterations: int = 12,
+                   moving: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Tangential relaxation towards the area-weighted centroids of each vertex's faces (of the
+    ``moving`` vertices only, when given), re-projected onto the zero level of ``field`` after
+    each step, with Delaunay flips.
 
     The input (a marching-cubes mesh) is free of self-intersections, and so is the result: after
     every step the mesh is checked; vertices of faces that cross (and their neighbours) go back
@@ -337,6 +392,8 @@ def relax_on_field(vertices: np.ndarray, faces: np.ndarray, field: GridSDF,
         n = vertex_normals(x, faces)
         delta = target - x
         delta -= np.einsum("ij,ij->i", delta, n)[:, None] * n
+        if moving is not None:
+            delta[~moving] = 0.0
         x_new = x + rate * delta
         for _ in range(2):
             d, g = field.sample(x_new)
@@ -385,7 +442,8 @@ def _closing(sdf: GridSDF, radius: float) -> np.ndarray:
 #: body parts closed separately (so that no two limbs fuse): nodes and closing radius (m); the
 #: trunk's hollows (between the ribs, the abdominal muscles, the neck) are spanned widest
 PARTS = {
-    "trunk": (("pelvis", "lumbar", "thorax", "neck", "head", "clavicle_r", "clavicle_l"), 0.04),
+    "head": (("head",), 0.006),
+    "trunk": (("pelvis", "lumbar", "thorax", "neck", "clavicle_r", "clavicle_l"), 0.04),
     "arm_r": (("shoulder_r", "elbow_r", "radioulnar_r", "wrist_r"), 0.03),
     "arm_l": (("shoulder_l", "elbow_l", "radioulnar_l", "wrist_l"), 0.03),
     "leg_r": (("hip_r", "knee_r", "ankle_r"), 0.03),
@@ -395,7 +453,8 @@ PARTS = {
 
 def _part_meshes(body, frame, fillers) -> dict[str, list[tuple[np.ndarray, np.ndarray]]]:
     """Tissue meshes per body part: the bones of its nodes, and the muscles (and fillers) most of
-    whose vertices lie nearer to one of its bones than to any other bone (in the bind pose)."""
+    whose vertices lie nearer to one of its bones than to any other bone (in the bind pose); no
+    muscle joins the head, whose small closing is for the face's own relief."""
     from scipy.spatial import cKDTree
 
     part_of_node = {body.skeleton.node_index[n]: p for p, (nodes, _) in PARTS.items()
@@ -409,53 +468,92 @@ def _part_meshes(body, frame, fillers) -> dict[str, list[tuple[np.ndarray, np.nd
     for n in names:
         out[part_of_node[body.bone_nodes[n]]].append((frame.bones[n].vertices,
                                                       frame.bones[n].faces))
-    for v, f in [(m.vertices, m.faces) for m in frame.muscles.values()] + fillers:
+    muscles = [(m.vertices, m.faces) for m in frame.muscles.values()]
+    for i, (v, f) in enumerate(muscles + fillers):
         _, idx = tree.query(v)
-        parts = [part_of_node[n] for n in label[idx]]
+        parts = np.array([part_of_node[n] for n in label[idx]])
+        if i < len(muscles):
+            # the muscles of the neck (sternocleidomastoid) span it with the trunk
+            parts = parts[parts != "head"] if np.any(parts != "head") else np.array(["trunk"])
         values, counts = np.unique(parts, return_counts=True)
         out[str(values[counts.argmax()])].append((v, f))
     return out
 
 
-def _field(body, res: Resolution) -> tuple[GridSDF, np.ndarray, object]:
-    """The rest skin's implicit function on a grid (negative inside the skin), and the bind
-    pose's frame."""
-    values = bind_values(body.skeleton)
-    frame = body.frame(values)
+def _field(body, frame, h: float, smooth: float, box=None) -> GridSDF:
+    """The rest skin's implicit function (negative inside the skin) on a grid of spacing ``h``
+    over the body in the bind pose ``frame``, or over ``box`` (lo, hi) only; smoothed over
+    ``smooth`` (m) outside the relief regions and half that inside them."""
     meshes = [(m.vertices, m.faces) for m in frame.bones.values()]
     meshes += [(m.vertices, m.faces) for m in frame.muscles.values()]
     fillers = filler_meshes(body, frame)
     meshes += fillers
-    h = res.field_spacing
-    sdf = GridSDF.from_meshes(meshes, h, band=0.08, margin=0.06, near_band=0.01)
+    if box is not None:
+        meshes = [(v, f) for v, f in meshes
+                  if np.all(v.max(0) > box[0]) and np.all(v.min(0) < box[1])]
+    sdf = GridSDF.from_meshes(meshes, h, band=0.08, margin=0.06, near_band=0.01, box=box)
     shape = sdf.values.shape
     closed = _closing(sdf, CLOSING_RADIUS)
+    rot, trans = frame.node_rotations, frame.node_translations
+    grid = _grid_points(sdf.origin, h, shape, 0.012)
+    relief = np.zeros(len(grid))
+    for r in relief_regions():
+        relief = np.maximum(relief, _weight(r, grid, body.skeleton, rot, trans))
+    w = _upsample(relief, sdf.origin, h, shape, 0.012)
+    # the face keeps its relief: there only its part's own (small) closing applies
+    closed = closed + w * (sdf.values - closed)
     for part, group in _part_meshes(body, frame, fillers).items():
         radius = PARTS[part][1]
         lo = np.min([v.min(0) for v, _ in group], axis=0) - 0.06
         hi = np.max([v.max(0) for v, _ in group], axis=0) + 0.06
         i0 = np.clip(np.floor((lo - sdf.origin) / h).astype(int), 0, None)
         i1 = np.minimum(np.ceil((hi - sdf.origin) / h).astype(int) + 1, shape)
+        if np.any(i1 - i0 < 2):
+            continue
         sub = GridSDF(sdf.origin + i0 * h, h, np.empty(tuple(i1 - i0), np.float32), sdf.band)
+        sub_box = None if box is None else (sub.origin - h, sub.origin + h * (i1 - i0))
         grid = np.stack(np.meshgrid(*[sub.origin[a] + h * np.arange(sub.values.shape[a])
                                       for a in range(3)], indexing="ij"), -1).reshape(-1, 3)
-        part_sdf = GridSDF.from_meshes(group, h, band=0.08, margin=0.06, near_band=0.0)
+        part_sdf = GridSDF.from_meshes(group, h, band=0.08, margin=0.06, near_band=0.0,
+                                       box=sub_box)
         d, _ = part_sdf.sample(grid)
         sub.values[...] = np.minimum(d, sub.band).reshape(sub.values.shape)
-        box = tuple(slice(a, b) for a, b in zip(i0, i1))
-        closed[box] = np.minimum(closed[box], _closing(sub, radius))
-    # the factor is smooth: evaluate it on a coarser grid and interpolate
-    stride = max(1, int(round(0.016 / h)))
-    coarse = [np.arange(0, shape[a] + stride, stride) for a in range(3)]
-    grid = np.stack(np.meshgrid(*[sdf.origin[a] + h * coarse[a] for a in range(3)],
-                                indexing="ij"), -1).reshape(-1, 3)
-    fc = thickness_factor(grid, body.skeleton, frame.node_rotations,
-                          frame.node_translations).reshape([len(c) for c in coarse])
+        cut = tuple(slice(a, b) for a, b in zip(i0, i1))
+        closed[cut] = np.minimum(closed[cut], _closing(sub, radius))
+    # the factor is smooth: evaluate it on a coarser grid (finer in the box round the face,
+    # whose regions are 1-2 cm across) and interpolate
+    step = 0.016 if box is None else 3 * h
+    grid = _grid_points(sdf.origin, h, shape, step)
+    f = _upsample(thickness_factor(grid, body.skeleton, rot, trans), sdf.origin, h, shape, step)
+    raw = (closed - REFERENCE_THICKNESS * f).astype(np.float64)
+    phi = ndimage.gaussian_filter(raw, sigma=smooth / h)
+    if relief.any():
+        # the relief regions are smoothed less (their closing leaves no voxel steps to hide)
+        sharp = ndimage.gaussian_filter(raw, sigma=0.5 * smooth / h)
+        phi = phi + w * (sharp - phi)
+    return GridSDF(sdf.origin, h, phi.astype(np.float32), sdf.band)
+
+
+def _coarse_axes(shape, h: float, step: float) -> list[np.ndarray]:
+    stride = max(1, int(round(step / h)))
+    return [np.arange(0, shape[a] + stride, stride) for a in range(3)]
+
+
+def _grid_points(origin: np.ndarray, h: float, shape, step: float) -> np.ndarray:
+    """The points (N, 3) of a grid about ``step`` apart over a field grid (origin, spacing h,
+    ``shape``), for smooth functions evaluated coarsely and interpolated (:func:`_upsample`)."""
+    axes = _coarse_axes(shape, h, step)
+    return np.stack(np.meshgrid(*[origin[a] + h * axes[a] for a in range(3)], indexing="ij"),
+                    -1).reshape(-1, 3)
+
+
+def _upsample(values: np.ndarray, origin: np.ndarray, h: float, shape, step: float) -> np.ndarray:
+    """``values`` at :func:`_grid_points` interpolated (trilinear) onto the field grid."""
+    axes = _coarse_axes(shape, h, step)
+    stride = max(1, int(round(step / h)))
+    coarse = values.reshape([len(c) for c in axes])
     fine = np.meshgrid(*[np.arange(shape[a]) / stride for a in range(3)], indexing="ij")
-    f = ndimage.map_coordinates(fc, fine, order=1, mode="nearest")
-    phi = closed - REFERENCE_THICKNESS * f
-    phi = ndimage.gaussian_filter(phi.astype(np.float64), sigma=1.0)
-    return GridSDF(sdf.origin, h, phi.astype(np.float32), sdf.band), values, frame
+    return ndimage.map_coordinates(coarse, fine, order=1, mode="nearest")
 
 
 def _marching_cubes(field: GridSDF, spacing: float) -> tuple[np.ndarray, np.ndarray]:
@@ -479,16 +577,89 @@ def _marching_cubes(field: GridSDF, spacing: float) -> tuple[np.ndarray, np.ndar
     return verts, faces
 
 
+class _BlendedField:
+    """The rest skin's field: ``fine`` inside the relief regions (by their weight), ``coarse``
+    elsewhere."""
+
+    def __init__(self, coarse: GridSDF, fine: GridSDF, weight):
+        self.coarse, self.fine, self.weight = coarse, fine, weight
+
+    def sample(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        d, g = self.coarse.sample(points)
+        w = self.weight(points)
+        near = np.flatnonzero(w > 0)
+        if len(near):
+            df, gf = self.fine.sample(points[near])
+            d[near] += w[near] * (df - d[near])
+            g[near] += w[near, None] * (gf - g[near])
+        return d, g
+
+
+def _relief_weight(body, frame):
+    """The largest relief-region weight (0..1) at world points (a function)."""
+    regions = relief_regions()
+
+    def weight(points: np.ndarray) -> np.ndarray:
+        w = np.zeros(len(points))
+        for r in regions:
+            w = np.maximum(w, _weight(r, points, body.skeleton, frame.node_rotations,
+                                      frame.node_translations))
+        return w
+
+    return weight
+
+
+def _relief_box(body, frame, margin: float = 0.05) -> tuple[np.ndarray, np.ndarray]:
+    """A box (lo, hi) round the relief regions, ``margin`` beyond where they fade out."""
+    corners = np.array([[i, j, k] for i in (-1, 1) for j in (-1, 1) for k in (-1, 1)], float)
+    lo, hi = [], []
+    for r in relief_regions():
+        n = body.skeleton.node_index[r.node]
+        local = r.centre + corners * r.radii * r.fade
+        world = local @ frame.node_rotations[n].T + frame.node_translations[n]
+        lo.append(world.min(0))
+        hi.append(world.max(0))
+    return np.min(lo, axis=0) - margin, np.max(hi, axis=0) + margin
+
+
+def _refine_relief(body, frame, res: Resolution, field: GridSDF, verts: np.ndarray,
+                   faces: np.ndarray):
+    """Split the faces in the relief regions in four (:mod:`.refine`), put the new vertices on a
+    field of :attr:`Resolution.relief_spacing` there, and relax the refined triangles."""
+    from .refine import refine
+
+    weight = _relief_weight(body, frame)
+    fine = _field(body, frame, res.relief_spacing, res.field_spacing,
+                  box=_relief_box(body, frame))
+    blended = _BlendedField(field, fine, weight)
+    mark = weight(verts[faces].mean(1)) >= 0.5
+    r = refine(verts, faces, mark)
+    x = r.vertices.copy()
+    near = np.flatnonzero(weight(x) > 0)
+    for _ in range(3):
+        d, g = blended.sample(x[near])
+        x[near] -= d[:, None] * g
+    # only vertices all of whose faces are red children move tangentially (the others keep the
+    # transition between the two sizes in place)
+    moving = np.ones(len(x), bool)
+    moving[r.faces[~r.red].ravel()] = False
+    return relax_on_field(x, r.faces, blended, iterations=8, moving=moving)
+
+
 def build_rest_skin(body, res: str | Resolution = "default") -> RestSkin:
     """Build the rest skin of ``body`` at resolution ``res`` (no caching; see
     :func:`rest_skin`)."""
     res = resolution(res)
-    field, values, frame = _field(body, res)
+    values = bind_values(body.skeleton)
+    frame = body.frame(values)
+    field = _field(body, frame, res.field_spacing, res.field_spacing)
     # marching cubes at the field spacing tells the area; then the spacing for the target count
     v0, f0 = _marching_cubes(field, field.spacing * 1.5)
     spacing = field.spacing * 1.5 * np.sqrt(len(v0) / res.vertices)
     verts, faces = _marching_cubes(field, spacing)
     verts, faces = relax_on_field(verts, faces, field, iterations=12)
+    if res.relief_spacing is not None:
+        verts, faces = _refine_relief(body, frame, res, field, verts, faces)
     if not is_closed_oriented(faces):
         raise RuntimeError("rest skin: marching cubes gave a mesh that is not closed")
     from .intersections import count_self_intersections

@@ -8,8 +8,16 @@
 # largest thinning win. Right-side regions (names ending `_r`) are mirrored to the left.
 default: 1.0
 regions:
-  - {name: face, node: head, centre: [0.0, 0.0, 0.085], radii: [0.055, 0.05, 0.045], factor: 1.9}
-  - {name: cheek_r, node: head, centre: [-0.045, 0.01, 0.06], radii: [0.025, 0.03, 0.03], factor: 2.2}
+  # the face: the fillers below give the nose, lips, cheeks and ears their volume; over them the
+  # skin is thin (nose, eyelids, lips, ears), over the bone of the chin and cheeks thicker
+  - {name: face, node: head, centre: [0.0, -0.01, 0.09], radii: [0.05, 0.06, 0.04], factor: 1.1}
+  - {name: brow_r, node: head, centre: [-0.03, 0.05, 0.105], radii: [0.02, 0.008, 0.01], factor: 1.4}
+  - {name: cheek_r, node: head, centre: [-0.045, -0.01, 0.07], radii: [0.02, 0.025, 0.025], factor: 1.3}
+  - {name: chin, node: head, centre: [0.0, -0.085, 0.1], radii: [0.016, 0.012, 0.012], factor: 1.2}
+  - {name: nose, node: head, centre: [0.0, -0.003, 0.127], radii: [0.014, 0.022, 0.014], factor: 0.35, fade: 1.3}
+  - {name: eye_r, node: head, centre: [-0.031, 0.03, 0.1], radii: [0.013, 0.01, 0.01], factor: 0.3, fade: 1.4}
+  - {name: lips, node: head, centre: [0.0, -0.048, 0.112], radii: [0.022, 0.016, 0.01], factor: 0.45}
+  - {name: ear_r, node: head, centre: [-0.07, 0.012, -0.006], radii: [0.012, 0.032, 0.019], factor: 0.35, fade: 1.3}
   - {name: crown, node: head, centre: [0.0, 0.12, 0.0], radii: [0.07, 0.04, 0.09], factor: 0.6}
   - {name: neck, node: neck, centre: [0.0, 0.06, 0.0], radii: [0.05, 0.06, 0.05], factor: 1.5}
   - {name: abdomen, node: lumbar, centre: [0.0, 0.02, 0.15], radii: [0.11, 0.09, 0.07], factor: 2.5}
@@ -24,12 +32,36 @@ regions:
   - {name: heel_r, node: ankle_r, centre: [0.0, -0.08, -0.01], radii: [0.035, 0.025, 0.045], factor: 1.6}
 
 # Soft-tissue fillers of the rest skin: volumes that are neither muscle nor bone but that the skin
-# drapes over (the thoracic and abdominal organs, the throat). A `hull` filler is the convex hull
-# of bone vertices (optionally only those `above`/`below` a bone-local height); an `ellipsoid`
-# filler is given like a region. Fillers only shape the rest skin: per frame the skin keeps, vertex
-# by vertex, the distance to the nearest muscle or bone that it had at rest.
+# drapes over: the thoracic and abdominal organs, the throat and the scalenes; on the face the
+# eyeballs and eyelids, the nasal cartilage, the lips, the chin pad, the tongue, the buccal fat, the ears and
+# the chewing muscles (which are not in the muscle set). A `hull` filler is the convex hull of bone
+# vertices (optionally only those `above`/`below` a bone-local height); an `ellipsoid` filler is
+# given like a region, optionally turned by `rotate` [degrees about x, then y, then z]; `_r`
+# ellipsoids are mirrored to the left. Fillers only shape the rest skin: per frame the skin keeps,
+# vertex by vertex, the distance to the nearest muscle or bone that it had at rest.
 fillers:
   - {name: thorax, hull: [{bone: rib_cage}, {bone: thoracic_spine}]}
   - name: abdomen
     hull: [{bone: rib_cage, below: 0.0}, {bone: lumbar_spine}, {bone: pelvis, above: -0.01}]
   - {name: throat, node: neck, centre: [0.0, 0.07, 0.025], radii: [0.035, 0.07, 0.035]}
+  - {name: scalene_r, node: neck, centre: [-0.045, 0.03, 0.035], radii: [0.035, 0.045, 0.03]}
+  - {name: eyeball_r, node: head, centre: [-0.031, 0.03, 0.09], radii: [0.012, 0.012, 0.012]}
+  - {name: eyelids_r, node: head, centre: [-0.032, 0.032, 0.096], radii: [0.021, 0.018, 0.008]}
+  - {name: nasal_dorsum, node: head, centre: [0.0, 0.003, 0.124], radii: [0.0065, 0.017, 0.0055], rotate: [-37, 0, 0]}
+  - {name: nasal_tip, node: head, centre: [0.0, -0.012, 0.131], radii: [0.009, 0.008, 0.008]}
+  - {name: nasal_ala_r, node: head, centre: [-0.012, -0.015, 0.119], radii: [0.006, 0.006, 0.008]}
+  - {name: upper_lip, node: head, centre: [0.0, -0.039, 0.112], radii: [0.022, 0.013, 0.008]}
+  - {name: lower_lip, node: head, centre: [0.0, -0.059, 0.109], radii: [0.02, 0.0075, 0.0075]}
+  - {name: mentalis, node: head, centre: [0.0, -0.083, 0.104], radii: [0.014, 0.01, 0.006]}
+  - {name: tongue, node: head, centre: [0.0, -0.045, 0.06], radii: [0.028, 0.016, 0.042]}
+  - {name: buccal_r, node: head, centre: [-0.041, -0.03, 0.066], radii: [0.008, 0.02, 0.022]}
+  - {name: masseter_r, node: head, centre: [-0.053, -0.035, 0.027], radii: [0.0065, 0.028, 0.02], rotate: [-10, 0, 0]}
+  - {name: temporalis_r, node: head, centre: [-0.059, 0.035, 0.045], radii: [0.007, 0.024, 0.022]}
+  - {name: ear_r, node: head, centre: [-0.069, 0.012, -0.006], radii: [0.008, 0.03, 0.017], rotate: [-15, 0, 0]}
+  - {name: tragus_r, node: head, centre: [-0.063, 0.01, 0.012], radii: [0.006, 0.009, 0.007]}
+
+# Where the rest skin keeps the tissue's fine relief: the whole-body closing (which spans hollows
+# up to about 3 cm wide) fades out inside these ellipsoids, given like regions without a factor,
+# and only their body part's own closing applies there (PARTS in rest.py).
+relief:
+  - {name: face, node: head, centre: [0.0, 0.0, 0.06], radii: [0.085, 0.09, 0.075], fade: 1.25}
