@@ -383,7 +383,7 @@ def test_weights_steer_the_film(body, model):
 
 
 @pytest.mark.xfail(strict=True, reason="measured: the mean distance to the tissue grows with "
-                   "distance_weight (8.83 -> 9.32 -> 9.44 mm for 2 -> 10 -> 100 with the elbow "
+                   "distance_weight (8.78 -> 9.27 -> 9.40 mm for 2 -> 10 -> 100 with the elbow "
                    "at 70°, coarse): the distance term pulls to the thickness offset, and "
                    "the membrane term alone pulls the skin inwards")
 def test_distance_weight_reduces_the_mean_distance_literally(body):
@@ -448,8 +448,8 @@ def test_biceps_bulge_shows_in_the_skin(body):
 
 
 @pytest.mark.xfail(strict=True, reason="measured at the coarse resolution: 140° elbow flexion "
-                   "leaves 55 self-intersecting face pairs in the elbow crease after the "
-                   "self-contact pass, penetration 1.2 mm; the crease needs contact that "
+                   "leaves 60 self-intersecting face pairs in the elbow crease after the "
+                   "self-contact pass, penetration 0.3 mm; the crease needs contact that "
                    "converges where the tissue leaves no room (30 contact rounds reach 0 "
                    "crossings here but not in the bundled motions' guard poses)")
 def test_no_penetration_or_self_intersection_at_140_degree_elbow(body):
@@ -458,8 +458,8 @@ def test_no_penetration_or_self_intersection_at_140_degree_elbow(body):
 
 
 @pytest.mark.xfail(strict=True, reason="measured at the coarse resolution: 150° knee flexion "
-                   "leaves 370 self-intersecting face pairs where the calf folds onto the "
-                   "hamstrings and 7.7 mm penetration where those muscles overlap by up to 17 mm")
+                   "leaves 390 self-intersecting face pairs where the calf folds onto the "
+                   "hamstrings and 4.3 mm penetration where those muscles overlap by up to 17 mm")
 def test_no_penetration_or_self_intersection_at_150_degree_knee(body):
     _, _, st = _skin(body, _pose(body, **KNEE_150))
     assert st["max_penetration"] <= 0.001 and st["self_intersections"] == 0

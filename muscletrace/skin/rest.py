@@ -17,7 +17,7 @@ the thighs, so the hands' skin does not fuse with the thighs'):
    is the default ``body.skin.thickness`` and ``f`` the regional factor of
    ``skin/data/thickness.yaml``;
 4. the iso-surface is extracted by marching cubes (Lorensen & Cline 1987; Lewiner et al. 2003, as
-   in scikit-image) at the grid spacing that gives the resolution's vertex count, the largest
+   in scikit-image) at the resolution's grid spacing, the largest
    component is kept, and the triangles are made well shaped by tangential relaxation with
    re-projection onto the iso-surface and Delaunay edge flips (Botsch & Kobbelt, "A remeshing
    approach to multiresolution modeling", SGP 2004, without the topological operations);
@@ -65,20 +65,25 @@ BIND_POSE = {"shoulder_r.abduction": 6.0, "shoulder_l.abduction": 6.0}
 
 @dataclass(frozen=True)
 class Resolution:
-    """A skin resolution: target vertex count (before the relief regions are refined), field
-    grid spacing and bone grid spacing (m); ``relief_spacing``: the field spacing of the relief
-    regions (the face), whose triangles are split in four, or None to leave them alone."""
+    """A skin resolution: the spacing (m) of the marching-cubes grid (which sets the vertex
+    count: about ``vertices`` before the relief regions are refined), the field grid spacing and
+    the bone grid spacing; ``relief_spacing``: the field spacing of the relief regions (the
+    face), whose triangles are split in four, or None to leave them alone. The spacing is fixed,
+    not derived from the count, so that a change to one part of the body (a filler of the face)
+    leaves the mesh of the others as it was."""
 
     name: str
     vertices: int
+    spacing: float
     field_spacing: float
     bone_spacing: float
     relief_spacing: float | None = None
 
 
 RESOLUTIONS = {
-    "default": Resolution("default", 40000, 0.004, 0.003, 0.002),
-    "coarse": Resolution("coarse", 7000, 0.006, 0.004),
+    # the spacings that gave 40,000 and 7,000 vertices before the face had relief
+    "default": Resolution("default", 40000, 0.00839866, 0.004, 0.003, 0.002),
+    "coarse": Resolution("coarse", 7000, 0.01982015, 0.006, 0.004),
 }
 
 
@@ -653,10 +658,7 @@ def build_rest_skin(body, res: str | Resolution = "default") -> RestSkin:
     values = bind_values(body.skeleton)
     frame = body.frame(values)
     field = _field(body, frame, res.field_spacing, res.field_spacing)
-    # marching cubes at the field spacing tells the area; then the spacing for the target count
-    v0, f0 = _marching_cubes(field, field.spacing * 1.5)
-    spacing = field.spacing * 1.5 * np.sqrt(len(v0) / res.vertices)
-    verts, faces = _marching_cubes(field, spacing)
+    verts, faces = _marching_cubes(field, res.spacing)
     verts, faces = relax_on_field(verts, faces, field, iterations=12)
     if res.relief_spacing is not None:
         verts, faces = _refine_relief(body, frame, res, field, verts, faces)
