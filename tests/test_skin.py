@@ -1,6 +1,6 @@
 """The skin: rest mesh, bound distance queries, the per-frame film, self-intersections, export.
 
-Everything runs at the coarse resolution (about 7k vertices) with a private cache folder, so the
+Everything runs at the coarse resolution (about 6.5k vertices) with a private cache folder, so the
 first test builds the rest skin and the binding (about 20 s) and the rest reuse them. Checks that
 need every frame of the bundled motions or the default resolution are marked ``slow``.
 """
@@ -644,14 +644,17 @@ def test_every_bundled_frame(body, model, path):
 
 @pytest.mark.slow
 def test_default_resolution_rest_skin(body):
-    """The default rest skin: closed, 30k-60k vertices, its face refined to about half the edge
-    length of the body (measured 3.8 against 7.6 mm) and in relief: the nose 21 mm in front of the
-    nasion, the eyes 5.5 mm behind the brow, the upper lip 8 mm in front of the skin below the
-    lips."""
+    """The default rest skin: closed, genus 0, 30k-60k vertices, its face refined to about half
+    the edge length of the body (measured 3.8 against 7.6 mm) and in relief: the nose 21 mm in
+    front of the nasion, the eyes 5.5 mm behind the brow, the upper lip 8 mm in front of the skin
+    below the lips."""
     from muscletrace.skin.film import SkinModel
 
     m = SkinModel.get(body, "default")
     assert 30000 <= len(m.rest.vertices) <= 60000 and is_closed_oriented(m.rest.faces)
+    # genus 0 (V - E + F = 2): no tunnel through the pelvic outlet or the groin (there were two
+    # before the pelvic-floor and groin fillers)
+    assert len(m.rest.faces) == 2 * len(m.rest.vertices) - 4
     assert count_self_intersections(m.rest.vertices, m.rest.faces) == 0
     frame = body.frame(m.rest.bind_values)
     n = body.skeleton.node_index["head"]

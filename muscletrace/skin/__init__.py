@@ -92,7 +92,7 @@ def skin_for_frame(body, frame, settings=None, resolution: str = "default",
     settings
         ``motion.body.skin`` (:class:`muscletrace.motion.schema.SkinSettings`); defaults if None.
     resolution
-        ``"default"`` (about 43k vertices) or ``"coarse"`` (about 7k).
+        ``"default"`` (about 42k vertices) or ``"coarse"`` (about 6.5k).
     values
         The frame's channel values; only needed with ``continuation`` (default
         ``frame.channel_values`` when the frame carries them).

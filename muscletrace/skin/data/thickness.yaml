@@ -32,7 +32,9 @@ regions:
   - {name: heel_r, node: ankle_r, centre: [0.0, -0.08, -0.01], radii: [0.035, 0.025, 0.045], factor: 1.6}
 
 # Soft-tissue fillers of the rest skin: volumes that are neither muscle nor bone but that the skin
-# drapes over: the thoracic and abdominal organs, the throat and the scalenes; on the face the
+# drapes over: the thoracic and abdominal organs, the pelvic floor and the deep muscles of the groin
+# between pubis and femur (without them the rest skin had tunnels through the pelvic outlet and the
+# groin, genus 2), the throat and the scalenes; on the face the
 # eyeballs and eyelids, the nasal cartilage, the lips, the chin pad, the tongue, the buccal fat, the ears and
 # the chewing muscles (which are not in the muscle set). A `hull` filler is the convex hull of bone
 # vertices (optionally only those `above`/`below` a bone-local height); an `ellipsoid` filler is
@@ -43,6 +45,8 @@ fillers:
   - {name: thorax, hull: [{bone: rib_cage}, {bone: thoracic_spine}]}
   - name: abdomen
     hull: [{bone: rib_cage, below: 0.0}, {bone: lumbar_spine}, {bone: pelvis, above: -0.01}]
+  - {name: pelvic_floor, hull: [{bone: pelvis, below: -0.01}]}
+  - {name: groin_r, node: pelvis, centre: [-0.098, -0.125, 0.003], radii: [0.02, 0.035, 0.025]}
   - {name: throat, node: neck, centre: [0.0, 0.07, 0.025], radii: [0.035, 0.07, 0.035]}
   - {name: scalene_r, node: neck, centre: [-0.045, 0.03, 0.035], radii: [0.035, 0.045, 0.03]}
   - {name: eyeball_r, node: head, centre: [-0.031, 0.03, 0.09], radii: [0.012, 0.012, 0.012]}
