@@ -138,6 +138,29 @@ def test_every_mesh_is_closed_oriented_and_each_component_has_positive_volume(bo
         assert b.mesh.volume > 0
 
 
+@pytest.mark.parametrize("name", ["hand_r", "hand_l", "femur_r"])
+def test_node_meshes_are_the_rigid_pieces_of_the_posed_bone(bones, skeleton, name):
+    """Each piece is closed and outward on its own node; placed by that node's transform in a
+    closed fist, the pieces are exactly the posed bone's vertices (the skin's tissue model
+    measures the hand piece by piece, so it must curl as the bone does)."""
+    b = bones[name]
+    pieces = b.node_meshes()
+    assert [n for n, _ in pieces] == [b.node, *b.segments]
+    side = name[-1]
+    values = skeleton.zero_pose()[0].copy()
+    values[skeleton.channel_index[f"wrist_{side}.grip"]] = 1.0
+    pose = skeleton.forward(values)
+    rot, trans = pose.rotations[0], pose.translations[0]
+    posed = b.posed(rot, trans, skeleton).vertices
+    placed = []
+    for node, m in pieces:
+        assert is_closed_oriented(m.faces) and m.volume > 0, node
+        n = skeleton.node_index[node]
+        placed.append(m.vertices @ rot[n].T + trans[n])
+    np.testing.assert_allclose(np.concatenate(placed), posed, atol=1e-12)
+    assert sum(len(m.faces) for _, m in pieces) == len(b.mesh.faces)
+
+
 def test_left_bones_mirror_the_right_ones(bones):
     for name in bones:
         if not name.endswith("_r"):

@@ -383,7 +383,7 @@ def test_weights_steer_the_film(body, model):
 
 
 @pytest.mark.xfail(strict=True, reason="measured: the mean distance to the tissue grows with "
-                   "distance_weight (8.78 -> 9.27 -> 9.40 mm for 2 -> 10 -> 100 with the elbow "
+                   "distance_weight (8.64 -> 9.15 -> 9.28 mm for 2 -> 10 -> 100 with the elbow "
                    "at 70°, coarse): the distance term pulls to the thickness offset, and "
                    "the membrane term alone pulls the skin inwards")
 def test_distance_weight_reduces_the_mean_distance_literally(body):
@@ -569,6 +569,25 @@ def test_bind_pose_is_clean(body, model):
     assert st["self_intersections"] == 0 and st["max_penetration"] <= 0.001
 
 
+def test_bind_pose_nearest_tissue_is_own_and_the_torso_stays(body, model):
+    """In the bind pose every skin vertex's nearest tissue is its own (the frames' measure: fans
+    as whole meshes, not their sheet lenses), so the film there keeps the rest skin: the torso
+    moves by at most 5 mm. (With the lenses deciding, the rectus abdominis was foreign to the
+    skin over the lower belly and the film dragged it 3 cm sideways into a ragged crease.)"""
+    from muscletrace.skin.queries import FrameQuery
+
+    values = model.rest.bind_values.copy()
+    frame, mesh, _ = _skin(body, values, stats=False)
+    pose = model.tissue.pose(model._muscle_vertices(frame), frame.node_rotations,
+                             frame.node_translations)
+    do, _, df, _ = FrameQuery(model.binding, model.tissue, pose)(model.rest.vertices)
+    assert np.all(do <= df)
+    v0 = model.rest.vertices
+    torso = (np.abs(v0[:, 0]) < 0.17) & (v0[:, 1] > 0.8) & (v0[:, 1] < 1.5)
+    moved = np.linalg.norm(mesh.vertices - v0, axis=1)
+    assert moved[torso].max() < 0.005
+
+
 # -- export -----------------------------------------------------------------------------------
 
 def _export(argv):
@@ -671,6 +690,48 @@ def test_default_resolution_rest_skin(body):
     _, st = skin_for_frame(body, body.frame(_pose(body)), resolution="default")
     assert st["watertight"]
 
+
+
+def _hand_exposure(frame, mesh, side: str = "r") -> tuple[float, float]:
+    """Of the hand's bone vertices: the fraction more than 5 mm outside the skin, and the most
+    (m) any lies outside."""
+    from muscletrace.skin.queries import RayParity, unsigned_distance
+
+    hand = frame.bones[f"hand_{side}"].vertices
+    out = ~RayParity(mesh.vertices, mesh.faces).inside(hand)
+    far = unsigned_distance(hand[out], [(mesh.vertices, mesh.faces)], limit=1.0)
+    return float(np.count_nonzero(far > 0.005)) / len(hand), float(far.max(initial=0.0))
+
+
+def test_the_tissue_model_curls_the_hand_with_the_grip(body, model):
+    """The skin's bone distances follow the phalanges on their finger nodes: in a closed fist
+    every vertex of the posed hand bone lies on the bone surface the skin sees (to the grid)."""
+    values = _pose(body, wrist_r__grip=1.0, wrist_l__grip=1.0)
+    frame = body.frame(values)
+    pose = model.tissue.pose(model._muscle_vertices(frame), frame.node_rotations,
+                             frame.node_translations)
+    sk = body.skeleton
+    for side in "rl":
+        pts = frame.bones[f"hand_{side}"].vertices
+        pieces = body.bones[f"hand_{side}"].node_meshes()
+        nodes = np.concatenate([np.full(len(m.vertices), sk.node_index[n]) for n, m in pieces])
+        assert len(set(nodes.tolist())) == 15  # the wrist and 14 phalanges
+        d, _ = model.tissue.bone_pairs(pose, pts, nodes)
+        assert np.abs(d).max() < model.res.bone_spacing
+
+
+@pytest.mark.slow
+def test_default_resolution_fist_is_covered(body):
+    """At the default resolution the skin closes round the fist with the finger bones: at grip 1
+    (elbow_bend's first frame) at most 5 % of the hand bone's vertices lie over 5 mm outside the
+    skin, none over 20 mm (measured 2.6 % and 12 mm; 41 % and 47 mm when the skin's tissue model
+    held the hand open on the wrist node)."""
+    values = _pose(body, shoulder_r__flexion=5, shoulder_r__abduction=8,
+                   elbow_r__pronation=-70, wrist_r__grip=1.0)
+    frame = body.frame(values)
+    mesh, _ = skin_for_frame(body, frame, resolution="default", values=values, stats=False)
+    frac, worst = _hand_exposure(frame, mesh)
+    assert frac < 0.05 and worst < 0.02
 
 
 @pytest.mark.slow

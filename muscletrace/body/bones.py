@@ -90,6 +90,25 @@ class BoneShape:
         world = np.einsum("nij,nj->ni", rot, local) + translations[index][self.vertex_segment]
         return Mesh(world, self.mesh.faces, dict(self.mesh.attributes))
 
+    def node_meshes(self) -> list[tuple[str, Mesh]]:
+        """The rigid pieces of the bone, each a closed mesh local to the node it rides on
+        (origin at that node's pivot): one piece for a rigid bone; for an articulated one, its
+        node's solid and each segment's (they are concatenated solids, no face spans two)."""
+        if not self.segments:
+            return [(self.node, self.mesh)]
+        out = []
+        faces = self.mesh.faces
+        face_segment = self.vertex_segment[faces[:, 0]]
+        for s, node in enumerate((self.node, *self.segments)):
+            keep = np.flatnonzero(self.vertex_segment == s)
+            if not len(keep):
+                continue
+            remap = np.full(len(self.mesh.vertices), -1, np.int64)
+            remap[keep] = np.arange(len(keep))
+            out.append((node, Mesh(self.mesh.vertices[keep] - self.segment_offsets[s],
+                                   remap[faces[face_segment == s]])))
+        return out
+
 
 # ------------------------------------------------------------------------------------------------
 # primitive meshes (pure numpy)

@@ -22,8 +22,10 @@ LU with a nested-dissection ordering) and reused for every frame and iteration.
 
 The starting guess is linear blend skinning of the rest skin (Magnenat-Thalmann et al. 1988)
 with weights that start on the node of each vertex's nearest tissue and are diffused over the
-skin surface. Every vertex is bound to *own* tissue (what it lies over in the bind pose) and
-*foreign* tissue (what only comes near in other poses: the forearm for the skin over the biceps,
+skin surface. The bones are measured on one distance grid per node they ride on, so the hand's
+phalanges, on their finger nodes, carry the skin of the fingers round with the grip. Every
+vertex is bound to *own* tissue (what it lies over in the bind pose, measured as the frames
+measure it: a fan as its whole mesh) and *foreign* tissue (what only comes near in other poses: the forearm for the skin over the biceps,
 the thigh for the hand). The distance term pulls a vertex to its own tissue's offset surface; a
 contact rule keeps it on its own side of the bisector between own and foreign tissue, so two
 skins pressed together share the gap instead of passing through each other; and after the solve
@@ -76,7 +78,7 @@ log = logging.getLogger(__name__)
 REFERENCE_LENGTH = 0.01
 
 #: bump when the binding or the bone grids change, so stale disk caches are ignored
-BINDING_VERSION = 10
+BINDING_VERSION = 12
 
 #: outer iterations (closest points -> solve) per step
 ITERATIONS = 2
@@ -403,7 +405,7 @@ class SkinModel:
             pose = tm.pose(self._muscle_vertices(fr), fr.node_rotations, fr.node_translations)
             x = self._lbs(fr.node_rotations, fr.node_translations)
             pv, pk, pp = candidate_pairs(tm, pose, x, reach=0.04)
-            d, _ = tm.pairs(pose, x[pv], pk, pp)
+            d = self._bind_distances(pose, x, pv, pk, pp)
             dmin = np.full(len(x), np.inf)
             np.minimum.at(dmin, pv, d)
             margin = np.array([BIND_MARGIN[k] for k in (KIND_BONE, KIND_TUBE, KIND_SHEET)])
@@ -425,6 +427,21 @@ class SkinModel:
         vertex, kind, prim = np.concatenate(vs), np.concatenate(ks), np.concatenate(ps)
         own = np.isin(vertex.astype(np.int64) * 4096 + tm.entity(kind, prim), own_keys)
         return Binding.from_pairs(len(v0), vertex, kind, prim, own)
+
+    def _bind_distances(self, pose, x: np.ndarray, pv: np.ndarray, pk: np.ndarray,
+                        pp: np.ndarray) -> np.ndarray:
+        """Distances of the candidate pairs (pv, pk, pp) at points x as the frames measure them:
+        a sheet point by its whole fan (a sheet lens can stand centimetres proud of its fan; so
+        measured, the muscle under a vertex could lose its place as the vertex's own tissue)."""
+        tm = self.tissue
+        d, _ = tm.pairs(pose, x[pv], pk, pp)
+        sheet = np.flatnonzero(pk == KIND_SHEET)
+        if len(sheet):
+            fan = tm.sheet_fan[pp[sheet]]
+            key, inv = np.unique(pv[sheet].astype(np.int64) * 4096 + fan, return_inverse=True)
+            fd, _ = tm.fan_pairs(pose, x[key // 4096], key % 4096)
+            d[sheet] = fd[inv]
+        return d
 
     # -- the film ---------------------------------------------------------------------------
     def factor(self, eps1: float, eps2: float):

@@ -307,14 +307,18 @@ class TissueModel:
 
     def __init__(self, body, bone_spacing: float = 0.0025, grids: dict | None = None):
         self.nodes = [n.name for n in body.skeleton.nodes]
-        node_of = {name: body.skeleton.node_index[b.node] for name, b in body.bones.items()}
-        self.bone_nodes = sorted(set(node_of.values()))
+        # one grid per node that bone rides on: the hand's phalanges on their finger nodes, so
+        # the skin follows the grip
+        pieces: dict[int, list[tuple[np.ndarray, np.ndarray]]] = {}
+        for b in body.bones.values():
+            for node, mesh in b.node_meshes():
+                pieces.setdefault(body.skeleton.node_index[node], []).append(
+                    (mesh.vertices, mesh.faces))
+        self.bone_nodes = sorted(pieces)
         self.grids: dict[int, GridSDF] = grids or {}
         for n in self.bone_nodes:
             if n not in self.grids:
-                meshes = [(b.mesh.vertices, b.mesh.faces) for name, b in body.bones.items()
-                          if node_of[name] == n]
-                self.grids[n] = GridSDF.from_meshes(meshes, bone_spacing, self.BAND,
+                self.grids[n] = GridSDF.from_meshes(pieces[n], bone_spacing, self.BAND,
                                                     margin=0.03, near_band=self.NEAR)
         # muscles: rings (index arrays into the concatenated muscle vertices)
         self.muscle_names = list(body.muscles)
