@@ -736,8 +736,14 @@ def test_default_resolution_fist_is_covered(body):
 
 @pytest.mark.slow
 @pytest.mark.xfail(strict=True, reason="measured at the default resolution: the upper-arm girth "
-                   "grows 14.9 mm (30.2 -> 31.7 cm) from 0° to 140° with k = 1.0 but only 11.9 mm "
-                   "(38.6 -> 39.8 cm) with k = 1.5 (at the coarse resolution 15.4 vs 16.0 mm)")
+                   "grows 14.8 mm (30.2 -> 31.7 cm) from 0° to 140° with k = 1.0 but only 11.0 mm "
+                   "(38.6 -> 39.7 cm) with k = 1.5 (at the coarse resolution 15.4 vs 16.0 mm). "
+                   "The skin keeps 4-10 mm from the muscles all round that section in all four "
+                   "cases; the muscles' convex hull there grows more with k (21.8 vs 26.1 mm) "
+                   "but the triceps thins much more (its section's hull perimeter "
+                   "14.0 -> 12.3 cm at k = 1, 20.4 -> 15.9 cm at k = 1.5), and the skin, "
+                   "smooth over only about 3 mm at the default weights, follows the sulci "
+                   "between the heads rather than the hull")
 def test_biceps_bulge_grows_more_with_k_at_the_default_resolution(body):
     from muscletrace.frame import evaluate
     from muscletrace.motion import load_motion
