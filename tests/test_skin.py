@@ -627,13 +627,14 @@ def test_export_user_errors(tmp_path):
     assert exc.value.code == 2
 
 
-# -- slow: every bundled frame, the default resolution ------------------------------------------
+# -- slow: every bundled frame; the default resolution -------------------------------------------
 
 @pytest.mark.slow
 @pytest.mark.xfail(strict=True, reason="measured at the coarse resolution (every third frame): "
-                   "elbow_bend ends with 25-55 crossing face pairs from 120° on, knee_kick "
-                   "200-620 pairs and 13 mm penetration (the guard's elbows, the chambered "
-                   "knee), nunchaku 75-265 pairs and 4-27 mm (the guard, the arm across the "
+                   "elbow_bend ends with 28-60 crossing face pairs from about 110° on, "
+                   "example_wave 3-114 pairs and up to 3.2 mm penetration (the raised arm), "
+                   "knee_kick 241-658 pairs and 12-16 mm (the guard's elbows, the chambered "
+                   "knee), nunchaku 78-316 pairs and 2.7-27 mm (the guard, the arm across the "
                    "chest)")
 @pytest.mark.parametrize("path", ALL_MOTIONS, ids=ALL_IDS)
 def test_every_bundled_frame_clean(body, path):
