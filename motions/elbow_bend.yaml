@@ -13,6 +13,7 @@ keys:
   - frame: 1
     pose:
       shoulder_r: {flexion: 5, abduction: 8}
+      shoulder_l: {abduction: 8}   # the free arm hangs relaxed (at 0° its hand sinks into the thigh)
       elbow_r: {flexion: 0, pronation: -70}
       wrist_r: {flexion: 0, grip: 1}
   - frame: 31

@@ -12,7 +12,8 @@ keys:
   - frame: 1
     pose:
       clavicle_r: {elevation: 0}
-      shoulder_r: {abduction: 0, rotation: 0}
+      shoulder_r: {abduction: 8, rotation: 0}   # arms hanging relaxed, a little out from the
+      shoulder_l: {abduction: 8}                # sides (at 0° the hands sink into the thighs)
       elbow_r: {flexion: 10}
   - frame: 7                     # arm up and out, upper arm turned outward, forearm pointing up
     pose:

@@ -105,20 +105,26 @@ def test_alpha_covers_the_body_and_not_the_background(frames, body_frame) -> Non
     h, w = a.shape
     assert 0.03 < a.mean() < 0.5
     # the body's own vertices, projected with the header's worldToNDC, land on alpha
-    verts = np.concatenate([m.vertices for m in body_frame.bones.values()])[::50]
+    bones = body_frame.bones
+    verts = np.concatenate([m.vertices for m in bones.values()])[::50]
+    hand = np.concatenate([np.full(len(m.vertices), n.startswith("hand_"))
+                           for n, m in bones.items()])[::50]
     p = np.c_[verts, np.ones(len(verts))] @ header["worldToNDC"].astype(float)
     px = (p[:, :2] / p[:, 3:]) * (w, h)
     inside = (px[:, 0] >= 0) & (px[:, 0] < w) & (px[:, 1] >= 0) & (px[:, 1] < h)
     assert inside.mean() > 0.99  # the camera frames the whole body
     cols, rows = px[inside, 0].astype(int), px[inside, 1].astype(int)
     # ci renders one AOV ray per pixel, which can miss a thin bone crossing the pixel: allow the
-    # neighbouring pixels
+    # neighbouring pixels. A phalanx (about 1 cm) covers a third of a pixel here (about 3 cm), so
+    # the hands are held to less (measured: 99.9 % of the other bones' sampled vertices, 82 % of
+    # the hands')
     padded = np.pad(a > 0, 1)
     near = np.zeros_like(a, dtype=bool)
     for dy in range(3):
         for dx in range(3):
             near |= padded[dy:dy + h, dx:dx + w]
-    assert near[rows, cols].mean() > 0.99
+    hit, in_hand = near[rows, cols], hand[inside]
+    assert hit[~in_hand].mean() > 0.995 and hit[in_hand].mean() > 0.7
     # the frame's border (floor and backdrop, which are in RGB) is background
     border = np.r_[a[0], a[-1], a[:, 0], a[:, -1]]
     assert np.all(border == 0)

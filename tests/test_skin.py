@@ -71,9 +71,11 @@ def _skin(body, values, settings=None, stats=True):
     return frame, mesh, st
 
 
+# the arms hang 8° out from the sides, as in the bundled motions (at 0° the hands sink 14 mm into
+# the thighs' vastus lateralis, and their skins cross there whatever the crease does)
 ELBOW_140 = {"shoulder_r__flexion": 12, "shoulder_r__abduction": 8, "elbow_r__flexion": 140,
-             "elbow_r__pronation": -75, "wrist_r__flexion": 15}
-KNEE_150 = {"knee_r__flexion": 150}
+             "elbow_r__pronation": -75, "wrist_r__flexion": 15, "shoulder_l__abduction": 8}
+KNEE_150 = {"knee_r__flexion": 150, "shoulder_r__abduction": 8, "shoulder_l__abduction": 8}
 
 
 # -- small geometry ------------------------------------------------------------------------------
@@ -383,7 +385,7 @@ def test_weights_steer_the_film(body, model):
 
 
 @pytest.mark.xfail(strict=True, reason="measured: the mean distance to the tissue grows with "
-                   "distance_weight (8.64 -> 9.15 -> 9.28 mm for 2 -> 10 -> 100 with the elbow "
+                   "distance_weight (8.45 -> 8.93 -> 9.06 mm for 2 -> 10 -> 100 with the elbow "
                    "at 70°, coarse): the distance term pulls to the thickness offset, and "
                    "the membrane term alone pulls the skin inwards")
 def test_distance_weight_reduces_the_mean_distance_literally(body):
@@ -448,8 +450,8 @@ def test_biceps_bulge_shows_in_the_skin(body):
 
 
 @pytest.mark.xfail(strict=True, reason="measured at the coarse resolution: 140° elbow flexion "
-                   "leaves 60 self-intersecting face pairs in the elbow crease after the "
-                   "self-contact pass, penetration 0.3 mm; the crease needs contact that "
+                   "leaves 64 self-intersecting face pairs in the elbow crease after the "
+                   "self-contact pass, penetration 1.1 mm; the crease needs contact that "
                    "converges where the tissue leaves no room (30 contact rounds reach 0 "
                    "crossings here but not in the bundled motions' guard poses)")
 def test_no_penetration_or_self_intersection_at_140_degree_elbow(body):
@@ -458,7 +460,7 @@ def test_no_penetration_or_self_intersection_at_140_degree_elbow(body):
 
 
 @pytest.mark.xfail(strict=True, reason="measured at the coarse resolution: 150° knee flexion "
-                   "leaves 390 self-intersecting face pairs where the calf folds onto the "
+                   "leaves 385 self-intersecting face pairs where the calf folds onto the "
                    "hamstrings and 4.3 mm penetration where those muscles overlap by up to 17 mm")
 def test_no_penetration_or_self_intersection_at_150_degree_knee(body):
     _, _, st = _skin(body, _pose(body, **KNEE_150))
@@ -493,8 +495,9 @@ def test_crossing_tracker_finds_what_a_new_broad_phase_finds(body, model):
 
 
 def test_frame_query_after_a_refresh_matches_the_full_query(body, model):
-    """The query on the pairs kept at a refresh gives exactly the full query's distances and
-    gradients, for points moved less than its reach and (queried in full) further."""
+    """The query on the pairs kept at a refresh gives the full query's distances and gradients
+    (to the last bits of rounding: a matrix product over fewer points may round differently),
+    for points moved less than its reach and (queried in full) further."""
     from muscletrace.skin.queries import FrameQuery
 
     frame = body.frame(_pose(body, elbow_r__flexion=100, knee_l__flexion=60))
@@ -514,7 +517,7 @@ def test_frame_query_after_a_refresh_matches_the_full_query(body, model):
     y = x + step * length[:, None]
     mask = rng.uniform(size=len(x)) < 0.8
     for a, b in zip(query(y, mask=mask), model.binding.split(model.tissue, pose, y, mask=mask)):
-        assert np.array_equal(a, b)
+        np.testing.assert_allclose(a, b, rtol=1e-12, atol=0.0)
 
 
 def test_coverage_moves_the_skin_out_over_tissue_through_it(body, model):
@@ -631,11 +634,11 @@ def test_export_user_errors(tmp_path):
 
 @pytest.mark.slow
 @pytest.mark.xfail(strict=True, reason="measured at the coarse resolution (every third frame): "
-                   "elbow_bend ends with 28-60 crossing face pairs from about 110° on, "
-                   "example_wave 3-114 pairs and up to 3.2 mm penetration (the raised arm), "
-                   "knee_kick 241-658 pairs and 12-16 mm (the guard's elbows, the chambered "
-                   "knee), nunchaku 78-316 pairs and 2.7-27 mm (the guard, the arm across the "
-                   "chest)")
+                   "elbow_bend has 15-78 crossing face pairs (the coarse fist, and the elbow "
+                   "crease from about 110° on), example_wave 0-98 pairs and up to 1.5 mm "
+                   "penetration (the raised arm), knee_kick 245-707 pairs and 12-16 mm (the "
+                   "guard's elbows, the chambered knee), nunchaku 102-328 pairs and 2.7-27 mm "
+                   "(the guard, the arm across the chest)")
 @pytest.mark.parametrize("path", ALL_MOTIONS, ids=ALL_IDS)
 def test_every_bundled_frame_clean(body, path):
     from muscletrace.frame import evaluate
@@ -693,15 +696,29 @@ def test_default_resolution_rest_skin(body):
 
 
 
-def _hand_exposure(frame, mesh, side: str = "r") -> tuple[float, float]:
-    """Of the hand's bone vertices: the fraction more than 5 mm outside the skin, and the most
-    (m) any lies outside."""
+def _bone_exposure(frame, mesh, bone: str) -> tuple[float, float]:
+    """Of a bone's vertices: the fraction more than 5 mm outside the skin ``mesh`` (anything
+    with vertices and faces), and the most (m) any lies outside."""
     from muscletrace.skin.queries import RayParity, unsigned_distance
 
-    hand = frame.bones[f"hand_{side}"].vertices
-    out = ~RayParity(mesh.vertices, mesh.faces).inside(hand)
-    far = unsigned_distance(hand[out], [(mesh.vertices, mesh.faces)], limit=1.0)
-    return float(np.count_nonzero(far > 0.005)) / len(hand), float(far.max(initial=0.0))
+    pts = frame.bones[bone].vertices
+    out = ~RayParity(mesh.vertices, mesh.faces).inside(pts)
+    far = unsigned_distance(pts[out], [(mesh.vertices, mesh.faces)], limit=1.0)
+    return float(np.count_nonzero(far > 0.005)) / len(pts), float(far.max(initial=0.0))
+
+
+def test_coarse_rest_skin_has_hands_and_toes(body, model):
+    """The coarse grid (2 cm) is coarser than a hand is thick; meshed dilated there and put back,
+    the coarse rest skin still covers the hands and the toes: at most 15 % of a hand bone's
+    vertices more than 5 mm outside it and none over 25 mm, the feet's within 1 cm (measured
+    10 % and 17 mm, 5.3 mm; undilated the skin ended at the wrists, 90 mm short, and left the
+    toes 23 mm out)."""
+    frame = body.frame(model.rest.bind_values)
+    for side in "rl":
+        frac, worst = _bone_exposure(frame, model.rest, f"hand_{side}")
+        assert frac < 0.15 and worst < 0.025
+        _, worst = _bone_exposure(frame, model.rest, f"foot_{side}")
+        assert worst < 0.01
 
 
 def test_the_tissue_model_curls_the_hand_with_the_grip(body, model):
@@ -731,14 +748,14 @@ def test_default_resolution_fist_is_covered(body):
                    elbow_r__pronation=-70, wrist_r__grip=1.0)
     frame = body.frame(values)
     mesh, _ = skin_for_frame(body, frame, resolution="default", values=values, stats=False)
-    frac, worst = _hand_exposure(frame, mesh)
+    frac, worst = _bone_exposure(frame, mesh, "hand_r")
     assert frac < 0.05 and worst < 0.02
 
 
 @pytest.mark.slow
 @pytest.mark.xfail(strict=True, reason="measured at the default resolution: the upper-arm girth "
                    "grows 14.8 mm (30.2 -> 31.7 cm) from 0° to 140° with k = 1.0 but only 11.0 mm "
-                   "(38.6 -> 39.7 cm) with k = 1.5 (at the coarse resolution 15.4 vs 16.0 mm). "
+                   "(38.6 -> 39.7 cm) with k = 1.5 (at the coarse resolution 15.1 vs 15.8 mm). "
                    "The skin keeps 4-10 mm from the muscles all round that section in all four "
                    "cases; the muscles' convex hull there grows more with k (21.8 vs 26.1 mm) "
                    "but the triceps thins much more (its section's hull perimeter "

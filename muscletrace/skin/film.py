@@ -86,6 +86,10 @@ ITERATIONS = 2
 #: vertices nearer the tissue than this fraction of their thickness are projected out
 FLOOR_FRACTION = 0.5
 
+#: no vertex aims nearer the tissue than this (m): where the rest skin itself cuts into a bone
+#: (the coarse skin's triangles across a thumb) its rest distance is no thickness to keep
+MIN_THICKNESS = 0.0005
+
 #: whether the skin over two tissues in contact is kept on its own side of their bisector
 CONTACT = True
 
@@ -459,8 +463,10 @@ class SkinModel:
         """Per-vertex soft-tissue thickness h_i for the motion's ``body.skin.thickness`` t: the
         vertex's distance to the tissue in the bind pose (which the rest skin was built with at
         t0 = :data:`~.rest.REFERENCE_THICKNESS` times the regional factor f, plus whatever the
-        closings and fillers added), changed by (t − t0)·f."""
-        return self.rest_distance + (thickness - self.reference_thickness) * self.rest.factor
+        closings and fillers added), changed by (t − t0)·f, and at least
+        :data:`MIN_THICKNESS`."""
+        return np.maximum(self.rest_distance + (thickness - self.reference_thickness)
+                          * self.rest.factor, MIN_THICKNESS)
 
     def energy(self, x: np.ndarray, d: np.ndarray, h: np.ndarray, eps1: float,
                eps2: float) -> tuple[float, float, float]:

@@ -78,12 +78,16 @@ class Resolution:
     field_spacing: float
     bone_spacing: float
     relief_spacing: float | None = None
+    #: in the thin regions (the hands), marching cubes meshes the surface this far (m) further
+    #: out, and the relaxation puts the vertices back on the surface: a grid coarser than the
+    #: hand is thick would miss it
+    thin_dilation: float = 0.0
 
 
 RESOLUTIONS = {
     # the spacings that gave 40,000 and 7,000 vertices before the face had relief
     "default": Resolution("default", 40000, 0.00839866, 0.004, 0.003, 0.002),
-    "coarse": Resolution("coarse", 7000, 0.01982015, 0.006, 0.004),
+    "coarse": Resolution("coarse", 7000, 0.01982015, 0.006, 0.004, thin_dilation=0.01),
 }
 
 
@@ -163,6 +167,12 @@ def thickness_regions() -> tuple[Region, ...]:
 def relief_regions() -> tuple[Region, ...]:
     """The packaged relief regions, where the whole-body closing fades out."""
     return _regions("relief", factor=False)
+
+
+@cache
+def thin_regions() -> tuple[Region, ...]:
+    """The packaged thin regions (the hands), meshed dilated at a coarse resolution."""
+    return _regions("thin", factor=False)
 
 
 def _weight(region: Region, points: np.ndarray, skeleton, rotations: np.ndarray,
@@ -561,7 +571,10 @@ def _upsample(values: np.ndarray, origin: np.ndarray, h: float, shape, step: flo
     return ndimage.map_coordinates(coarse, fine, order=1, mode="nearest")
 
 
-def _marching_cubes(field: GridSDF, spacing: float) -> tuple[np.ndarray, np.ndarray]:
+def _marching_cubes(field: GridSDF, spacing: float,
+                    dilation=None) -> tuple[np.ndarray, np.ndarray]:
+    """The largest component of the zero level of ``field`` sampled every ``spacing``, outward;
+    ``dilation`` (a function of world points, m) meshes the level that far out instead."""
     from skimage.measure import marching_cubes
 
     src = field.values
@@ -570,6 +583,9 @@ def _marching_cubes(field: GridSDF, spacing: float) -> tuple[np.ndarray, np.ndar
     shape = np.floor(extent / spacing).astype(int) + 1
     coords = np.meshgrid(*[np.arange(shape[a]) * spacing / h for a in range(3)], indexing="ij")
     vol = ndimage.map_coordinates(src, coords, order=1, mode="nearest").astype(np.float64)
+    if dilation is not None:
+        points = np.stack([c.ravel() for c in coords], 1) * h + field.origin
+        vol -= dilation(points).reshape(vol.shape)
     eps = 1e-3 * spacing
     vol = np.where(np.abs(vol) < eps, np.where(vol < 0, -eps, eps), vol)
     vol[[0, -1]] = vol[:, [0, -1]] = vol[:, :, [0, -1]] = field.band  # close the surface
@@ -600,9 +616,10 @@ class _BlendedField:
         return d, g
 
 
-def _relief_weight(body, frame):
-    """The largest relief-region weight (0..1) at world points (a function)."""
-    regions = relief_regions()
+def _relief_weight(body, frame, regions: tuple[Region, ...] | None = None):
+    """The largest weight (0..1) of the relief regions (or of ``regions``) at world points (a
+    function)."""
+    regions = relief_regions() if regions is None else regions
 
     def weight(points: np.ndarray) -> np.ndarray:
         w = np.zeros(len(points))
@@ -658,7 +675,13 @@ def build_rest_skin(body, res: str | Resolution = "default") -> RestSkin:
     values = bind_values(body.skeleton)
     frame = body.frame(values)
     field = _field(body, frame, res.field_spacing, res.field_spacing)
-    verts, faces = _marching_cubes(field, res.spacing)
+    dilation = None
+    if res.thin_dilation:
+        thin = _relief_weight(body, frame, thin_regions())
+
+        def dilation(points):
+            return res.thin_dilation * thin(points)
+    verts, faces = _marching_cubes(field, res.spacing, dilation)
     verts, faces = relax_on_field(verts, faces, field, iterations=12)
     if res.relief_spacing is not None:
         verts, faces = _refine_relief(body, frame, res, field, verts, faces)

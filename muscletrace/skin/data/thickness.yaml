@@ -69,3 +69,11 @@ fillers:
 # and only their body part's own closing applies there (PARTS in rest.py).
 relief:
   - {name: face, node: head, centre: [0.0, 0.0, 0.06], radii: [0.085, 0.09, 0.075], fade: 1.25}
+
+# Parts thinner than the coarse resolution's 2 cm marching-cubes grid (a hand is 3 cm thick): at
+# that resolution the surface is meshed `thin_dilation` (rest.py) further out inside these
+# ellipsoids, given like relief regions, and the relaxation puts the vertices back on the skin;
+# without it the coarse skin ended at the wrists and left the toes out.
+thin:
+  - {name: hand_r, node: wrist_r, centre: [0.029, -0.078, 0.007], radii: [0.045, 0.09, 0.05], fade: 1.3}
+  - {name: toes_r, node: ankle_r, centre: [0.0, -0.07, 0.163], radii: [0.045, 0.02, 0.05], fade: 1.3}
