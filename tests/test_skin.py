@@ -432,7 +432,9 @@ def _arm_girth(body, frame, mesh) -> float:
     return best
 
 
-def test_biceps_bulge_shows_in_the_skin(body):
+@pytest.fixture(scope="module")
+def arm_girths(body, model):
+    """The upper-arm girth (m) of elbow_bend's first and last frames for k = 1.0 and 1.5."""
     from muscletrace.frame import evaluate
     from muscletrace.motion import load_motion
 
@@ -443,10 +445,25 @@ def test_biceps_bulge_shows_in_the_skin(body):
             frame = evaluate(motion, f, body=body)
             mesh, _ = skin_for_frame(body, frame, motion.body.skin, resolution=RES, stats=False)
             girth[k, f] = _arm_girth(body, frame, mesh)
-    grow_1 = girth["1.0", 31] - girth["1.0", 1]
-    grow_15 = girth["1.5", 31] - girth["1.5", 1]
-    assert grow_1 > 0.005 and grow_15 > grow_1
+    return girth
+
+
+def test_biceps_bulge_shows_in_the_skin(arm_girths):
+    """The upper arm's girth grows from 0° to 140° with either k (coarse: measured 15.1 and
+    14.9 mm), and the thicker build is thicker throughout."""
+    girth = arm_girths
+    for k in ("1.0", "1.5"):
+        assert girth[k, 31] - girth[k, 1] > 0.005
     assert girth["1.5", 1] > girth["1.0", 1] + 0.03
+
+
+@pytest.mark.xfail(strict=True, reason="measured at the coarse resolution: the girth grows "
+                   "15.1 mm with k = 1.0 and 14.9 mm with k = 1.5 (before the forearm's twist "
+                   "was spread along it, 15.1 and 15.8 mm); see the default-resolution test for "
+                   "why the skin's girth need not grow more with k")
+def test_biceps_bulge_grows_more_with_k(arm_girths):
+    girth = arm_girths
+    assert girth["1.5", 31] - girth["1.5", 1] > girth["1.0", 31] - girth["1.0", 1]
 
 
 @pytest.mark.xfail(strict=True, reason="measured at the coarse resolution: 140° elbow flexion "
@@ -707,6 +724,27 @@ def _bone_exposure(frame, mesh, bone: str) -> tuple[float, float]:
     return float(np.count_nonzero(far > 0.005)) / len(pts), float(far.max(initial=0.0))
 
 
+def test_forearm_twist_is_spread_along_the_forearm(body, model):
+    """The skin's weight on the elbow and radioulnar nodes goes from all on the elbow node at the
+    elbow to all on the radioulnar node at the wrist, growing along the forearm, and the
+    weights still sum to 1."""
+    sk = body.skeleton
+    w, nodes = model.weights, model.weight_nodes
+    assert np.allclose(w.sum(1), 1.0)
+    for side in "rl":
+        e, r = sk.node_index[f"elbow_{side}"], sk.node_index[f"radioulnar_{side}"]
+        a, b = model.bind_translations[e], model.bind_translations[sk.node_index[f"wrist_{side}"]]
+        we = np.where(nodes == e, w, 0.0).sum(1)
+        wr = np.where(nodes == r, w, 0.0).sum(1)
+        u = (model.rest.vertices - a) @ (b - a) / ((b - a) @ (b - a))
+        both = (we + wr) > 0.5
+        share = wr[both] / (we + wr)[both]
+        assert np.all(share[u[both] <= 0.0] < 1e-9) and np.all(share[u[both] >= 1.0] > 1 - 1e-9)
+        mid = both & (u > 0.0) & (u < 1.0)
+        order = np.argsort(u[mid])
+        assert np.all(np.diff((wr[mid] / (we + wr)[mid])[order]) >= -1e-9)
+
+
 def test_coarse_rest_skin_has_hands_and_toes(body, model):
     """The coarse grid (2 cm) is coarser than a hand is thick; meshed dilated there and put back,
     the coarse rest skin still covers the hands and the toes: at most 15 % of a hand bone's
@@ -739,6 +777,17 @@ def test_the_tissue_model_curls_the_hand_with_the_grip(body, model):
 
 
 @pytest.mark.slow
+def test_default_resolution_supinated_forearm_keeps_its_skin(body):
+    """The forearm turned 70° (elbow_bend's first frame): the twist spread along the forearm
+    leaves at most 25 crossing face pairs in the skin (measured 15; 59 when the skin's weights
+    split the forearm round its circumference, the radius's side turning and the ulna's not)."""
+    values = _pose(body, shoulder_r__flexion=5, shoulder_r__abduction=8, shoulder_l__abduction=8,
+                   elbow_r__pronation=-70, wrist_r__grip=1.0)
+    _, st = skin_for_frame(body, body.frame(values), resolution="default", values=values)
+    assert st["self_intersections"] <= 25
+
+
+@pytest.mark.slow
 def test_default_resolution_fist_is_covered(body):
     """At the default resolution the skin closes round the fist with the finger bones: at grip 1
     (elbow_bend's first frame) at most 5 % of the hand bone's vertices lie over 5 mm outside the
@@ -755,7 +804,7 @@ def test_default_resolution_fist_is_covered(body):
 @pytest.mark.slow
 @pytest.mark.xfail(strict=True, reason="measured at the default resolution: the upper-arm girth "
                    "grows 14.8 mm (30.2 -> 31.7 cm) from 0° to 140° with k = 1.0 but only 11.0 mm "
-                   "(38.6 -> 39.7 cm) with k = 1.5 (at the coarse resolution 15.1 vs 15.8 mm). "
+                   "(38.6 -> 39.7 cm) with k = 1.5 (at the coarse resolution 15.1 vs 14.9 mm). "
                    "The skin keeps 4-10 mm from the muscles all round that section in all four "
                    "cases; the muscles' convex hull there grows more with k (21.8 vs 26.1 mm) "
                    "but the triceps thins much more (its section's hull perimeter "

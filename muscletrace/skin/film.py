@@ -22,7 +22,9 @@ LU with a nested-dissection ordering) and reused for every frame and iteration.
 
 The starting guess is linear blend skinning of the rest skin (Magnenat-Thalmann et al. 1988)
 with weights that start on the node of each vertex's nearest tissue and are diffused over the
-skin surface. The bones are measured on one distance grid per node they ride on, so the hand's
+skin surface; the forearm's share between the elbow and the radioulnar (pronation) node is then
+spread along the forearm, so a turned forearm twists its skin gradually instead of shearing it
+round the limb. The bones are measured on one distance grid per node they ride on, so the hand's
 phalanges, on their finger nodes, carry the skin of the fingers round with the grip. Every
 vertex is bound to *own* tissue (what it lies over in the bind pose, measured as the frames
 measure it: a fan as its whole mesh) and *foreign* tissue (what only comes near in other poses: the forearm for the skin over the biceps,
@@ -78,7 +80,7 @@ log = logging.getLogger(__name__)
 REFERENCE_LENGTH = 0.01
 
 #: bump when the binding or the bone grids change, so stale disk caches are ignored
-BINDING_VERSION = 12
+BINDING_VERSION = 13
 
 #: outer iterations (closest points -> solve) per step
 ITERATIONS = 2
@@ -112,6 +114,10 @@ COVER_NEAREST = 4
 
 #: rounds of the self-contact pass (crossing sheets pushed apart, then the tissue constraints)
 CONTACT_ROUNDS = 4
+
+#: a twist (the forearm's pronation): the node that holds, the node that turns about the limb's
+#: axis, the node at the segment's far end; the skin's weight is spread along the segment
+TWIST_SEGMENTS = ("elbow", "radioulnar", "wrist")
 
 #: poses (channel -> degrees) at which the binding looks for tissue that can come near the skin
 BINDING_POSES = (
@@ -369,10 +375,30 @@ class SkinModel:
         deg = np.asarray(adj.sum(1)).ravel()
         for _ in range(steps):
             w = 0.5 * w + 0.5 * (adj @ w) / deg[:, None]
+        w = self._spread_twist(v0, w)
         nodes = np.argsort(-w, axis=1)[:, :4]
         top = np.take_along_axis(w, nodes, 1)
         top /= top.sum(1, keepdims=True)
         return top, nodes
+
+    def _spread_twist(self, v0: np.ndarray, w: np.ndarray) -> np.ndarray:
+        """The weights ``w`` (V, N) with the :data:`TWIST_SEGMENTS` twist of each side spread
+        along its segment: a vertex's weight on the holding and the twisting node together is shared by
+        how far along the segment (start node's pivot to end node's pivot, bind pose) it lies,
+        smoothly from all on the holding node to all on the twisting one. Split round the limb
+        instead (the radius's side on one node, the ulna's on the other) a forearm turned 70°
+        sheared its skin into folds that crossed."""
+        sk = self.body.skeleton
+        t_bind = self.bind_translations
+        w = w.copy()
+        for side in "rl":
+            hold, twist, end = (sk.node_index[f"{n}_{side}"] for n in TWIST_SEGMENTS)
+            a, b = t_bind[hold], t_bind[end]
+            u = np.clip((v0 - a) @ (b - a) / float((b - a) @ (b - a)), 0.0, 1.0)
+            share = u * u * (3.0 - 2.0 * u)
+            total = w[:, hold] + w[:, twist]
+            w[:, hold], w[:, twist] = total * (1.0 - share), total * share
+        return w
 
     def _lbs(self, rotations: np.ndarray, translations: np.ndarray,
              base: np.ndarray | None = None, from_rot=None, from_trans=None) -> np.ndarray:
