@@ -467,8 +467,8 @@ def test_biceps_bulge_grows_more_with_k(arm_girths):
 
 
 @pytest.mark.xfail(strict=True, reason="measured at the coarse resolution: 140° elbow flexion "
-                   "leaves 64 self-intersecting face pairs in the elbow crease after the "
-                   "self-contact pass, penetration 1.1 mm; the crease needs contact that "
+                   "leaves 78 self-intersecting face pairs in the elbow crease after the "
+                   "self-contact pass, penetration 1.2 mm; the crease needs contact that "
                    "converges where the tissue leaves no room (30 contact rounds reach 0 "
                    "crossings here but not in the bundled motions' guard poses)")
 def test_no_penetration_or_self_intersection_at_140_degree_elbow(body):
@@ -651,11 +651,11 @@ def test_export_user_errors(tmp_path):
 
 @pytest.mark.slow
 @pytest.mark.xfail(strict=True, reason="measured at the coarse resolution (every third frame): "
-                   "elbow_bend has 15-78 crossing face pairs (the coarse fist, and the elbow "
-                   "crease from about 110° on), example_wave 0-98 pairs and up to 1.5 mm "
-                   "penetration (the raised arm), knee_kick 245-707 pairs and 12-16 mm (the "
-                   "guard's elbows, the chambered knee), nunchaku 102-328 pairs and 2.7-27 mm "
-                   "(the guard, the arm across the chest)")
+                   "elbow_bend has 15-97 crossing face pairs and up to 1.9 mm penetration (the "
+                   "coarse fist, and the elbow crease from about 110° on), example_wave 0-98 "
+                   "pairs and up to 1.5 mm (the raised arm), knee_kick 226-680 pairs and "
+                   "4.2-11 mm (the guard's elbows, the chambered knee), nunchaku 146-350 pairs "
+                   "and 2.7-27 mm (the guard, the arm across the chest)")
 @pytest.mark.parametrize("path", ALL_MOTIONS, ids=ALL_IDS)
 def test_every_bundled_frame_clean(body, path):
     from muscletrace.frame import evaluate
