@@ -27,11 +27,12 @@ spread along the forearm, so a turned forearm twists its skin gradually instead 
 round the limb. The bones are measured on one distance grid per node they ride on, so the hand's
 phalanges, on their finger nodes, carry the skin of the fingers round with the grip. Every
 vertex is bound to *own* tissue (what it lies over in the bind pose, measured as the frames
-measure it: a fan as its whole mesh) and *foreign* tissue (what only comes near in other poses: the forearm for the skin over the biceps,
-the thigh for the hand). The distance term pulls a vertex to its own tissue's offset surface; a
-contact rule keeps it on its own side of the bisector between own and foreign tissue, so two
-skins pressed together share the gap instead of passing through each other; and after the solve
-a hard one-sided projection keeps every vertex out of the tissue (METHOD.md §3b).
+measure it: a fan as its whole mesh) and *foreign* tissue (what only comes near in other
+poses: the forearm for the skin over the biceps, the thigh for the hand). The distance term
+pulls a vertex to its own tissue's offset surface; a contact rule keeps it on its own side of
+the bisector between own and foreign tissue, so two skins pressed together share the gap
+instead of passing through each other; and after the solve a hard one-sided projection keeps
+every vertex out of the tissue (METHOD.md §3b).
 
 The distance term sees the tissue from the skin's vertices only, so a muscle can come out
 through the skin between them (a shortened, thickened deltoid under a raised arm). From the
@@ -383,11 +384,11 @@ class SkinModel:
 
     def _spread_twist(self, v0: np.ndarray, w: np.ndarray) -> np.ndarray:
         """The weights ``w`` (V, N) with the :data:`TWIST_SEGMENTS` twist of each side spread
-        along its segment: a vertex's weight on the holding and the twisting node together is shared by
-        how far along the segment (start node's pivot to end node's pivot, bind pose) it lies,
-        smoothly from all on the holding node to all on the twisting one. Split round the limb
-        instead (the radius's side on one node, the ulna's on the other) a forearm turned 70°
-        sheared its skin into folds that crossed."""
+        along its segment: a vertex's weight on the holding and the twisting node together is
+        shared by how far along the segment (start node's pivot to end node's pivot, bind pose)
+        it lies, smoothly from all on the holding node to all on the twisting one. Split round
+        the limb instead (the radius's side on one node, the ulna's on the other) a forearm
+        turned 70° sheared its skin into folds that crossed."""
         sk = self.body.skeleton
         t_bind = self.bind_translations
         w = w.copy()
@@ -464,8 +465,11 @@ class SkinModel:
         a sheet point by its whole fan (a sheet lens can stand centimetres proud of its fan; so
         measured, the muscle under a vertex could lose its place as the vertex's own tissue)."""
         tm = self.tissue
-        d, _ = tm.pairs(pose, x[pv], pk, pp)
-        sheet = np.flatnonzero(pk == KIND_SHEET)
+        d = np.empty(len(pv))
+        sheet = pk == KIND_SHEET
+        other = np.flatnonzero(~sheet)
+        d[other], _ = tm.pairs(pose, x[pv[other]], pk[other], pp[other])
+        sheet = np.flatnonzero(sheet)
         if len(sheet):
             fan = tm.sheet_fan[pp[sheet]]
             key, inv = np.unique(pv[sheet].astype(np.int64) * 4096 + fan, return_inverse=True)

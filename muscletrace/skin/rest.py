@@ -66,14 +66,12 @@ BIND_POSE = {"shoulder_r.abduction": 6.0, "shoulder_l.abduction": 6.0}
 @dataclass(frozen=True)
 class Resolution:
     """A skin resolution: the spacing (m) of the marching-cubes grid (which sets the vertex
-    count: about ``vertices`` before the relief regions are refined), the field grid spacing and
-    the bone grid spacing; ``relief_spacing``: the field spacing of the relief regions (the
-    face), whose triangles are split in four, or None to leave them alone. The spacing is fixed,
-    not derived from the count, so that a change to one part of the body (a filler of the face)
-    leaves the mesh of the others as it was."""
+    count), the field grid spacing and the bone grid spacing; ``relief_spacing``: the field
+    spacing of the relief regions (the face), whose triangles are split in four, or None to
+    leave them alone. The spacing is fixed, not derived from a vertex count, so that a change to
+    one part of the body (a filler of the face) leaves the mesh of the others as it was."""
 
     name: str
-    vertices: int
     spacing: float
     field_spacing: float
     bone_spacing: float
@@ -85,9 +83,10 @@ class Resolution:
 
 
 RESOLUTIONS = {
-    # the spacings that gave 40,000 and 7,000 vertices before the face had relief
-    "default": Resolution("default", 40000, 0.00839866, 0.004, 0.003, 0.002),
-    "coarse": Resolution("coarse", 7000, 0.01982015, 0.006, 0.004, thin_dilation=0.01),
+    # the spacings that gave 40,000 and 7,000 vertices before the face had relief (now 41,754
+    # with the face refined, and 6,757 with the hands and toes)
+    "default": Resolution("default", 0.00839866, 0.004, 0.003, 0.002),
+    "coarse": Resolution("coarse", 0.01982015, 0.006, 0.004, thin_dilation=0.01),
 }
 
 
@@ -511,9 +510,7 @@ def _field(body, frame, h: float, smooth: float, box=None) -> GridSDF:
     closed = _closing(sdf, CLOSING_RADIUS)
     rot, trans = frame.node_rotations, frame.node_translations
     grid = _grid_points(sdf.origin, h, shape, 0.012)
-    relief = np.zeros(len(grid))
-    for r in relief_regions():
-        relief = np.maximum(relief, _weight(r, grid, body.skeleton, rot, trans))
+    relief = _regions_weight(body, frame, relief_regions())(grid)
     w = _upsample(relief, sdf.origin, h, shape, 0.012)
     # the face keeps its relief: there only its part's own (small) closing applies
     closed = closed + w * (sdf.values - closed)
@@ -616,10 +613,9 @@ class _BlendedField:
         return d, g
 
 
-def _relief_weight(body, frame, regions: tuple[Region, ...] | None = None):
-    """The largest weight (0..1) of the relief regions (or of ``regions``) at world points (a
+def _regions_weight(body, frame, regions: tuple[Region, ...]):
+    """The largest weight (0..1) of ``regions`` at world points, in the bind pose ``frame`` (a
     function)."""
-    regions = relief_regions() if regions is None else regions
 
     def weight(points: np.ndarray) -> np.ndarray:
         w = np.zeros(len(points))
@@ -650,7 +646,7 @@ def _refine_relief(body, frame, res: Resolution, field: GridSDF, verts: np.ndarr
     field of :attr:`Resolution.relief_spacing` there, and relax the refined triangles."""
     from .refine import refine
 
-    weight = _relief_weight(body, frame)
+    weight = _regions_weight(body, frame, relief_regions())
     fine = _field(body, frame, res.relief_spacing, res.field_spacing,
                   box=_relief_box(body, frame))
     blended = _BlendedField(field, fine, weight)
@@ -677,7 +673,7 @@ def build_rest_skin(body, res: str | Resolution = "default") -> RestSkin:
     field = _field(body, frame, res.field_spacing, res.field_spacing)
     dilation = None
     if res.thin_dilation:
-        thin = _relief_weight(body, frame, thin_regions())
+        thin = _regions_weight(body, frame, thin_regions())
 
         def dilation(points):
             return res.thin_dilation * thin(points)

@@ -32,11 +32,11 @@ regions:
   - {name: heel_r, node: ankle_r, centre: [0.0, -0.08, -0.01], radii: [0.035, 0.025, 0.045], factor: 1.6}
 
 # Soft-tissue fillers of the rest skin: volumes that are neither muscle nor bone but that the skin
-# drapes over: the thoracic and abdominal organs, the pelvic floor and the deep muscles of the groin
-# between pubis and femur (without them the rest skin had tunnels through the pelvic outlet and the
-# groin, genus 2), the throat and the scalenes; on the face the
-# eyeballs and eyelids, the nasal cartilage, the lips, the chin pad, the tongue, the buccal fat, the ears and
-# the chewing muscles (which are not in the muscle set). A `hull` filler is the convex hull of bone
+# drapes over: the thoracic and abdominal organs, the pelvic floor and the deep muscles of the
+# groin between pubis and femur (without them the rest skin had tunnels through the pelvic outlet
+# and the groin, genus 2), the throat and the scalenes; on the face the eyeballs and eyelids, the
+# nasal cartilage, the lips, the chin pad, the tongue, the buccal fat, the ears and the chewing
+# muscles (which are not in the muscle set). A `hull` filler is the convex hull of bone
 # vertices (optionally only those `above`/`below` a bone-local height); an `ellipsoid` filler is
 # given like a region, optionally turned by `rotate` [degrees about x, then y, then z]; `_r`
 # ellipsoids are mirrored to the left. Fillers only shape the rest skin: per frame the skin keeps,
