@@ -229,8 +229,8 @@ def test_rest_skin_is_cached_on_disk(model, body):
 
 
 def test_regional_thickness(model, body):
-    """Thicker over the cheeks, chin, belly and buttocks, thinner over the nose, eyelids, ears,
-    crown, shins and hands."""
+    """Thicker over the face (evenly: the cheeks and the chin as the rest of it), belly and
+    buttocks, thinner over the nose, eyelids, lips, ears, crown, shins and hands."""
     from muscletrace.skin.rest import thickness_factor
 
     frame = body.frame(model.rest.bind_values)
@@ -242,8 +242,10 @@ def test_regional_thickness(model, body):
         return thickness_factor(np.array([trans[n] + rot[n] @ np.array(local)]), sk, rot,
                                 trans)[0]
 
-    assert at("head", [-0.045, -0.01, 0.07]) > 1.2 and at("head", [0, -0.085, 0.1]) > 1.15
-    assert at("head", [0, -0.003, 0.127]) < 0.7 and at("head", [0.031, 0.03, 0.1]) < 0.5
+    assert at("head", [-0.045, -0.01, 0.07]) == pytest.approx(1.1, abs=0.005)
+    assert at("head", [0, -0.085, 0.1]) > 1.04
+    assert at("head", [0, -0.003, 0.127]) < 0.5 and at("head", [0.031, 0.03, 0.1]) < 0.65
+    assert at("head", [0, -0.045, 0.115]) < 0.85
     assert at("head", [0.07, 0.012, -0.006]) < 0.5 and at("head", [0, 0.12, 0]) < 0.7
     assert at("lumbar", [0, 0.02, 0.15]) > 2.0
     assert at("pelvis", [-0.08, -0.12, -0.11]) > 2.0
@@ -275,6 +277,29 @@ def test_fillers_mirrored_and_turned(body):
     axis = np.linalg.eigh(c.T @ c)[1][:, -1]
     t = np.radians(-37.0)
     assert abs(abs(axis @ [0.0, np.cos(t), np.sin(t)]) - 1.0) < 1e-6
+
+
+def test_hull_filler_spans_the_chosen_bone_vertices(body):
+    """A hull filler is the convex hull of the bone vertices its parts choose: the face mask's
+    corners are skull vertices at or below 15 mm and at or in front of 0 mm (head-local), or
+    mandible vertices in front of 0 mm, and it reaches the chin and both jaw angles."""
+    from muscletrace.skin.rest import _thickness_data, bind_values, filler_meshes
+
+    frame = body.frame(bind_values(body.skeleton))
+    specs = _thickness_data()["fillers"]
+    names = [n for spec in specs for n in ([spec["name"]] + (["l"] if spec["name"].endswith("_r")
+                                                             and "hull" not in spec else []))]
+    v, _ = filler_meshes(body, frame)[names.index("face_mask")]
+    n = body.skeleton.node_index["head"]
+    local = (v - frame.node_translations[n]) @ frame.node_rotations[n]
+    skull, jaw = body.bones["skull"].mesh.vertices, body.bones["mandible"].mesh.vertices
+    chosen = np.concatenate([skull[(skull[:, 1] <= 0.015) & (skull[:, 2] >= 0.0)],
+                             jaw[jaw[:, 2] >= 0.0]])
+    d = np.min(np.linalg.norm(local[:, None] - chosen[None], axis=2), axis=1)
+    assert d.max() < 1e-9
+    assert local[:, 2].min() >= 0.0 and local[:, 1].max() <= 0.015
+    hull_span = local.max(0) - local.min(0)
+    assert np.allclose(hull_span, chosen.max(0) - chosen.min(0), atol=1e-12)
 
 
 def _face_profile(body, skin):

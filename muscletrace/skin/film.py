@@ -8,17 +8,20 @@ rest skin:
     the discrete membrane (area) energy with the cotangent Laplacian L of the rest skin (Pinkall &
     Polthier, "Computing discrete minimal surfaces and their conjugates", 1993); its gradient is
     the mean-curvature normal, so lowering it lowers the integrated mean curvature.
-``E_dist = Σ_i (A_i / ℓ²)·(d(x_i) − h_i)²``
+``E_dist = Σ_i (g_i·A_i / ℓ²)·(d(x_i) − h_i)²``
     with d the distance to the nearest muscle or bone surface (:mod:`.queries`), h_i the vertex's
     soft-tissue thickness, A_i its rest area and ℓ = :data:`REFERENCE_LENGTH` (which makes the
     two terms commensurable: at the defaults ε1 = 1, ε2 = 10 the film is smooth over about
-    ℓ·sqrt(ε1/ε2) ≈ 3 mm and shrinks a limb by about a tenth of a millimetre).
+    ℓ·sqrt(ε1/ε2) ≈ 3 mm and shrinks a limb by about a tenth of a millimetre); g_i is 1 but in
+    the face, where it rises to :data:`RELIEF_DISTANCE_GAIN` (the face's skin is held to the
+    shape its fillers gave the rest skin).
 
 The minimisation alternates closest points and a linear solve (the "local/global" iteration
 of Sorkine & Alexa's ARAP, 2007, here with the distance term linearised at the current closest
-points p_i = x_i − (d_i − h_i)·∇d_i): ``(ε1·L + ε2·W) x = ε2·W·p`` with W = diag(A_i / ℓ²). The
-matrix depends only on the body, the resolution and the weights, so it is factorised once (sparse
-LU with a nested-dissection ordering) and reused for every frame and iteration.
+points p_i = x_i − (d_i − h_i)·∇d_i): ``(ε1·L + ε2·W) x = ε2·W·p`` with
+W = diag(g_i·A_i / ℓ²). The matrix depends only on the body, the resolution and the weights, so
+it is factorised once (sparse LU with a nested-dissection ordering) and reused for every frame
+and iteration.
 
 The starting guess is linear blend skinning of the rest skin (Magnenat-Thalmann et al. 1988)
 with weights that start on the node of each vertex's nearest tissue and are diffused over the
@@ -82,6 +85,12 @@ REFERENCE_LENGTH = 0.01
 
 #: bump when the binding or the bone grids change, so stale disk caches are ignored
 BINDING_VERSION = 13
+
+#: in the relief regions (the face: rigid on the skull, its skin held by retaining ligaments
+#: and shaped by the rest skin's fillers) the distance term weighs this many times more, so the
+#: membrane keeps the nose, lips and eyelids the rest skin gave them (at 1 it moved the face's
+#: vertices 0.4 mm on average and the nose tip 3.3 mm, blunting it; at 10, 0.06 and 0.6 mm)
+RELIEF_DISTANCE_GAIN = 10.0
 
 #: outer iterations (closest points -> solve) per step
 ITERATIONS = 2
@@ -335,7 +344,10 @@ class SkinModel:
         self.reference_thickness = REFERENCE_THICKNESS
         self.laplacian = cotangent_laplacian(v0, self.faces)
         self.areas = vertex_areas(v0, self.faces)
-        self.mass = self.areas / REFERENCE_LENGTH**2
+        from .rest import relief_weight
+
+        gain = 1.0 + (RELIEF_DISTANCE_GAIN - 1.0) * relief_weight(body, bind, v0)
+        self.mass = gain * self.areas / REFERENCE_LENGTH**2
         self.order = _nested_dissection(self.adjacency, v0)
         self.inverse_order = np.argsort(self.order)
         self._factors: dict = {}

@@ -51,10 +51,13 @@ from .queries import GridSDF
 log = logging.getLogger(__name__)
 
 #: bump when the construction changes, so stale disk caches are ignored
-VERSION = 5
+VERSION = 6
 
 #: the soft-tissue thickness the rest skin is built with (``SkinSettings().thickness``)
 REFERENCE_THICKNESS = 0.006
+
+#: the relief regions' field is smoothed over this fraction of the rest of the body's smoothing
+RELIEF_SMOOTHING = 0.875
 
 #: hollows narrower than about twice this radius are spanned by the rest skin (m)
 CLOSING_RADIUS = 0.015
@@ -244,6 +247,8 @@ def filler_meshes(body, frame) -> list[tuple[np.ndarray, np.ndarray]]:
                     keep &= local[:, 1] >= part["above"]
                 if "below" in part:
                     keep &= local[:, 1] <= part["below"]
+                if "front" in part:
+                    keep &= local[:, 2] >= part["front"]
                 n = body.bone_nodes[part["bone"]]
                 pts.append(local[keep] @ frame.node_rotations[n].T + frame.node_translations[n])
             out.append(_hull(np.concatenate(pts)))
@@ -497,7 +502,7 @@ def _part_meshes(body, frame, fillers) -> dict[str, list[tuple[np.ndarray, np.nd
 def _field(body, frame, h: float, smooth: float, box=None) -> GridSDF:
     """The rest skin's implicit function (negative inside the skin) on a grid of spacing ``h``
     over the body in the bind pose ``frame``, or over ``box`` (lo, hi) only; smoothed over
-    ``smooth`` (m) outside the relief regions and half that inside them."""
+    ``smooth`` (m) outside the relief regions and :data:`RELIEF_SMOOTHING` of that inside them."""
     meshes = [(m.vertices, m.faces) for m in frame.bones.values()]
     meshes += [(m.vertices, m.faces) for m in frame.muscles.values()]
     fillers = filler_meshes(body, frame)
@@ -510,7 +515,7 @@ def _field(body, frame, h: float, smooth: float, box=None) -> GridSDF:
     closed = _closing(sdf, CLOSING_RADIUS)
     rot, trans = frame.node_rotations, frame.node_translations
     grid = _grid_points(sdf.origin, h, shape, 0.012)
-    relief = _regions_weight(body, frame, relief_regions())(grid)
+    relief = relief_weight(body, frame, grid)
     w = _upsample(relief, sdf.origin, h, shape, 0.012)
     # the face keeps its relief: there only its part's own (small) closing applies
     closed = closed + w * (sdf.values - closed)
@@ -540,8 +545,9 @@ def _field(body, frame, h: float, smooth: float, box=None) -> GridSDF:
     raw = (closed - REFERENCE_THICKNESS * f).astype(np.float64)
     phi = ndimage.gaussian_filter(raw, sigma=smooth / h)
     if relief.any():
-        # the relief regions are smoothed less (their closing leaves no voxel steps to hide)
-        sharp = ndimage.gaussian_filter(raw, sigma=0.5 * smooth / h)
+        # the relief regions are smoothed a little less (their closing leaves no voxel steps to
+        # hide); at half the smoothing the skin showed every filler and bone of the face
+        sharp = ndimage.gaussian_filter(raw, sigma=RELIEF_SMOOTHING * smooth / h)
         phi = phi + w * (sharp - phi)
     return GridSDF(sdf.origin, h, phi.astype(np.float32), sdf.band)
 
@@ -625,6 +631,12 @@ def _regions_weight(body, frame, regions: tuple[Region, ...]):
         return w
 
     return weight
+
+
+def relief_weight(body, frame, points: np.ndarray) -> np.ndarray:
+    """How much (0..1) of the relief regions (the face) applies at world points (N, 3), in the
+    bind pose ``frame``."""
+    return _regions_weight(body, frame, relief_regions())(points)
 
 
 def _relief_box(body, frame, margin: float = 0.05) -> tuple[np.ndarray, np.ndarray]:
@@ -736,5 +748,5 @@ def rest_skin(body, res: str | Resolution = "default") -> RestSkin:
 
 __all__ = ["BIND_POSE", "CLOSING_RADIUS", "REFERENCE_THICKNESS", "RESOLUTIONS", "Resolution",
            "RestSkin", "bind_values", "body_key", "build_rest_skin",
-           "delaunay_flips", "largest_component", "relax_on_field", "rest_skin",
+           "delaunay_flips", "largest_component", "relax_on_field", "relief_weight", "rest_skin",
            "thickness_factor", "thickness_regions"]

@@ -9,14 +9,14 @@
 default: 1.0
 regions:
   # the face: the fillers below give the nose, lips, cheeks and ears their volume; over them the
-  # skin is thin (nose, eyelids, lips, ears), over the bone of the chin and cheeks thicker
+  # skin is thin (nose, eyelids, lips, ears). The face keeps one even thickness elsewhere: a
+  # thicker cheek or chin region of its own (1.2-1.3) rimmed its ellipsoid with a fold where the
+  # factor fell back, and the lower face read as stacked rolls
   - {name: face, node: head, centre: [0.0, -0.01, 0.09], radii: [0.05, 0.06, 0.04], factor: 1.1}
   - {name: brow_r, node: head, centre: [-0.03, 0.05, 0.105], radii: [0.02, 0.008, 0.01], factor: 1.4}
-  - {name: cheek_r, node: head, centre: [-0.045, -0.01, 0.07], radii: [0.02, 0.025, 0.025], factor: 1.3}
-  - {name: chin, node: head, centre: [0.0, -0.085, 0.1], radii: [0.016, 0.012, 0.012], factor: 1.2}
   - {name: nose, node: head, centre: [0.0, -0.003, 0.127], radii: [0.014, 0.022, 0.014], factor: 0.35, fade: 1.3}
-  - {name: eye_r, node: head, centre: [-0.031, 0.03, 0.1], radii: [0.013, 0.01, 0.01], factor: 0.3, fade: 1.4}
-  - {name: lips, node: head, centre: [0.0, -0.048, 0.112], radii: [0.022, 0.016, 0.01], factor: 0.45}
+  - {name: eye_r, node: head, centre: [-0.031, 0.03, 0.1], radii: [0.013, 0.01, 0.01], factor: 0.5, fade: 1.4}
+  - {name: lips, node: head, centre: [0.0, -0.048, 0.112], radii: [0.022, 0.016, 0.01], factor: 0.7}
   - {name: ear_r, node: head, centre: [-0.07, 0.012, -0.006], radii: [0.012, 0.032, 0.019], factor: 0.35, fade: 1.3}
   - {name: crown, node: head, centre: [0.0, 0.12, 0.0], radii: [0.07, 0.04, 0.09], factor: 0.6}
   - {name: neck, node: neck, centre: [0.0, 0.06, 0.0], radii: [0.05, 0.06, 0.05], factor: 1.5}
@@ -37,7 +37,8 @@ regions:
 # and the groin, genus 2), the throat and the scalenes; on the face the eyeballs and eyelids, the
 # nasal cartilage, the lips, the chin pad, the tongue, the buccal fat, the ears and the chewing
 # muscles (which are not in the muscle set). A `hull` filler is the convex hull of bone
-# vertices (optionally only those `above`/`below` a bone-local height); an `ellipsoid` filler is
+# vertices (optionally only those `above`/`below` a bone-local height and those in `front` of a
+# bone-local depth z); an `ellipsoid` filler is
 # given like a region, optionally turned by `rotate` [degrees about x, then y, then z]; `_r`
 # ellipsoids are mirrored to the left. Fillers only shape the rest skin: per frame the skin keeps,
 # vertex by vertex, the distance to the nearest muscle or bone that it had at rest.
@@ -49,14 +50,18 @@ fillers:
   - {name: groin_r, node: pelvis, centre: [-0.098, -0.125, 0.003], radii: [0.02, 0.035, 0.025]}
   - {name: throat, node: neck, centre: [0.0, 0.07, 0.025], radii: [0.035, 0.07, 0.035]}
   - {name: scalene_r, node: neck, centre: [-0.045, 0.03, 0.035], radii: [0.035, 0.045, 0.03]}
+  # the cheeks, chewing muscles and lips over the jaws, spanned from ear to chin: without it the
+  # skin sank between cheekbone, teeth and jaw and the face read as a skull
+  - name: face_mask
+    hull: [{bone: skull, below: 0.015, front: 0.0}, {bone: mandible, front: 0.0}]
   - {name: eyeball_r, node: head, centre: [-0.031, 0.03, 0.09], radii: [0.012, 0.012, 0.012]}
-  - {name: eyelids_r, node: head, centre: [-0.032, 0.032, 0.096], radii: [0.021, 0.018, 0.008]}
+  - {name: eyelids_r, node: head, centre: [-0.032, 0.031, 0.0975], radii: [0.021, 0.015, 0.0095]}
   - {name: nasal_dorsum, node: head, centre: [0.0, 0.003, 0.124], radii: [0.0065, 0.017, 0.0055], rotate: [-37, 0, 0]}
   - {name: nasal_tip, node: head, centre: [0.0, -0.012, 0.131], radii: [0.009, 0.008, 0.008]}
   - {name: nasal_ala_r, node: head, centre: [-0.012, -0.015, 0.119], radii: [0.006, 0.006, 0.008]}
-  - {name: upper_lip, node: head, centre: [0.0, -0.039, 0.112], radii: [0.022, 0.013, 0.008]}
-  - {name: lower_lip, node: head, centre: [0.0, -0.059, 0.109], radii: [0.02, 0.0075, 0.0075]}
-  - {name: mentalis, node: head, centre: [0.0, -0.083, 0.104], radii: [0.014, 0.01, 0.006]}
+  - {name: upper_lip, node: head, centre: [0.0, -0.041, 0.108], radii: [0.02, 0.011, 0.0085]}
+  - {name: lower_lip, node: head, centre: [0.0, -0.059, 0.106], radii: [0.018, 0.0075, 0.0075]}
+  - {name: mentalis, node: head, centre: [0.0, -0.081, 0.099], radii: [0.016, 0.012, 0.006]}
   - {name: tongue, node: head, centre: [0.0, -0.045, 0.06], radii: [0.028, 0.016, 0.042]}
   - {name: buccal_r, node: head, centre: [-0.041, -0.03, 0.066], radii: [0.008, 0.02, 0.022]}
   - {name: masseter_r, node: head, centre: [-0.053, -0.035, 0.027], radii: [0.0065, 0.028, 0.02], rotate: [-10, 0, 0]}
