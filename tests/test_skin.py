@@ -244,7 +244,7 @@ def test_regional_thickness(model, body):
 
     assert at("head", [-0.045, -0.01, 0.07]) == pytest.approx(1.1, abs=0.005)
     assert at("head", [0, -0.085, 0.1]) > 1.04
-    assert at("head", [0, -0.003, 0.127]) < 0.5 and at("head", [0.031, 0.03, 0.1]) < 0.65
+    assert at("head", [0, -0.003, 0.127]) < 0.5 and at("head", [0.031, 0.03, 0.1]) < 0.85
     assert at("head", [0, -0.045, 0.115]) < 0.85
     assert at("head", [0.07, 0.012, -0.006]) < 0.5 and at("head", [0, 0.12, 0]) < 0.7
     assert at("lumbar", [0, 0.02, 0.15]) > 2.0
@@ -320,8 +320,8 @@ def _face_profile(body, skin):
 
 
 def test_the_face_has_relief(model, body):
-    """The rest skin keeps the face's relief (coarse: measured 18 mm from the nasion to the nose
-    tip, 28-31 mm from the eyes; the upper lip 8 mm in front of the skin below the lips); the
+    """The rest skin keeps the face's relief (coarse: measured 17.5 mm from the nasion to the
+    nose tip, 26 mm from the eyes; the upper lip 7.3 mm in front of the skin below the lips); the
     whole-body closing alone gave an egg (0 and 8 mm)."""
     z = _face_profile(body, model.rest)
     assert z["nose_tip"] - z["nasion"] > 0.012
@@ -710,9 +710,9 @@ def test_every_bundled_frame(body, model, path):
 @pytest.mark.slow
 def test_default_resolution_rest_skin(body):
     """The default rest skin: closed, genus 0, 30k-60k vertices, its face refined to about half
-    the edge length of the body (measured 3.8 against 7.6 mm) and in relief: the nose 21 mm in
-    front of the nasion, the eyes 5.5 mm behind the brow, the upper lip 8 mm in front of the skin
-    below the lips."""
+    the edge length of the body (measured 3.8 against 7.6 mm) and in relief: the nose 22 mm in
+    front of the nasion, the eyes 3.2 mm behind the brow, the upper lip 6.7 mm in front of the
+    skin below the lips."""
     from muscletrace.skin.film import SkinModel
 
     m = SkinModel.get(body, "default")

@@ -13,9 +13,10 @@ regions:
   # thicker cheek or chin region of its own (1.2-1.3) rimmed its ellipsoid with a fold where the
   # factor fell back, and the lower face read as stacked rolls
   - {name: face, node: head, centre: [0.0, -0.01, 0.09], radii: [0.05, 0.06, 0.04], factor: 1.1}
-  - {name: brow_r, node: head, centre: [-0.03, 0.05, 0.105], radii: [0.02, 0.008, 0.01], factor: 1.4}
+  - {name: brow_r, node: head, centre: [-0.03, 0.05, 0.105], radii: [0.02, 0.008, 0.01], factor: 1.6}
   - {name: nose, node: head, centre: [0.0, -0.003, 0.127], radii: [0.014, 0.022, 0.014], factor: 0.35, fade: 1.3}
-  - {name: eye_r, node: head, centre: [-0.031, 0.03, 0.1], radii: [0.013, 0.01, 0.01], factor: 0.5, fade: 1.4}
+  # (over the closed eyelids only a little thinner: at 0.3 it sank a pit into the middle of each)
+  - {name: eye_r, node: head, centre: [-0.031, 0.03, 0.1], radii: [0.013, 0.01, 0.01], factor: 0.7, fade: 1.4}
   - {name: lips, node: head, centre: [0.0, -0.048, 0.112], radii: [0.022, 0.016, 0.01], factor: 0.7}
   - {name: ear_r, node: head, centre: [-0.07, 0.012, -0.006], radii: [0.012, 0.032, 0.019], factor: 0.35, fade: 1.3}
   - {name: crown, node: head, centre: [0.0, 0.12, 0.0], radii: [0.07, 0.04, 0.09], factor: 0.6}
@@ -34,14 +35,14 @@ regions:
 # Soft-tissue fillers of the rest skin: volumes that are neither muscle nor bone but that the skin
 # drapes over: the thoracic and abdominal organs, the pelvic floor and the deep muscles of the
 # groin between pubis and femur (without them the rest skin had tunnels through the pelvic outlet
-# and the groin, genus 2), the throat and the scalenes; on the face the eyeballs and eyelids, the
-# nasal cartilage, the lips, the chin pad, the tongue, the buccal fat, the ears and the chewing
-# muscles (which are not in the muscle set). A `hull` filler is the convex hull of bone
-# vertices (optionally only those `above`/`below` a bone-local height and those in `front` of a
-# bone-local depth z); an `ellipsoid` filler is
-# given like a region, optionally turned by `rotate` [degrees about x, then y, then z]; `_r`
-# ellipsoids are mirrored to the left. Fillers only shape the rest skin: per frame the skin keeps,
-# vertex by vertex, the distance to the nearest muscle or bone that it had at rest.
+# and the groin, genus 2), the throat and the scalenes; on the face the cheeks and jaws (the face
+# mask), the eyeballs, eyelids and lower lids, the nasal cartilage, the lips, the chin pad, the
+# tongue, the buccal fat, the ears and the chewing muscles (which are not in the muscle set).
+# A `hull` filler is the convex hull of bone vertices (optionally only those `above`/`below` a
+# bone-local height and those in `front` of a bone-local depth z); an `ellipsoid` filler is given
+# like a region, optionally turned by `rotate` [degrees about x, then y, then z]; `_r` ellipsoids
+# are mirrored to the left. Fillers only shape the rest skin: per frame the skin keeps, vertex by
+# vertex, the distance to the nearest muscle or bone that it had at rest.
 fillers:
   - {name: thorax, hull: [{bone: rib_cage}, {bone: thoracic_spine}]}
   - name: abdomen
@@ -55,7 +56,8 @@ fillers:
   - name: face_mask
     hull: [{bone: skull, below: 0.015, front: 0.0}, {bone: mandible, front: 0.0}]
   - {name: eyeball_r, node: head, centre: [-0.031, 0.03, 0.09], radii: [0.012, 0.012, 0.012]}
-  - {name: eyelids_r, node: head, centre: [-0.032, 0.031, 0.0975], radii: [0.021, 0.015, 0.0095]}
+  - {name: eyelids_r, node: head, centre: [-0.032, 0.031, 0.0955], radii: [0.022, 0.017, 0.009]}
+  - {name: lower_lid_r, node: head, centre: [-0.033, 0.017, 0.097], radii: [0.02, 0.01, 0.009]}
   - {name: nasal_dorsum, node: head, centre: [0.0, 0.003, 0.124], radii: [0.0065, 0.017, 0.0055], rotate: [-37, 0, 0]}
   - {name: nasal_tip, node: head, centre: [0.0, -0.012, 0.131], radii: [0.009, 0.008, 0.008]}
   - {name: nasal_ala_r, node: head, centre: [-0.012, -0.015, 0.119], radii: [0.006, 0.006, 0.008]}
