@@ -23,7 +23,7 @@ regions:
   - {name: neck, node: neck, centre: [0.0, 0.06, 0.0], radii: [0.05, 0.06, 0.05], factor: 1.5}
   - {name: abdomen, node: lumbar, centre: [0.0, 0.02, 0.15], radii: [0.11, 0.09, 0.07], factor: 2.5}
   - {name: flank_r, node: lumbar, centre: [-0.12, 0.0, 0.03], radii: [0.04, 0.07, 0.08], factor: 1.8}
-  - {name: buttock_r, node: pelvis, centre: [-0.08, -0.12, -0.11], radii: [0.07, 0.08, 0.05], factor: 2.5}
+  - {name: buttock_r, node: pelvis, centre: [-0.08, -0.12, -0.11], radii: [0.07, 0.08, 0.05], factor: 1.8}
   - {name: thigh_r, node: hip_r, centre: [0.0, -0.17, 0.0], radii: [0.07, 0.14, 0.07], factor: 1.4}
   - {name: shin_r, node: knee_r, centre: [0.0, -0.22, 0.035], radii: [0.025, 0.15, 0.025], factor: 0.5}
   - {name: kneecap_r, node: knee_r, centre: [0.0, 0.01, 0.05], radii: [0.035, 0.035, 0.025], factor: 0.7}
@@ -35,9 +35,11 @@ regions:
 # Soft-tissue fillers of the rest skin: volumes that are neither muscle nor bone but that the skin
 # drapes over: the thoracic and abdominal organs, the pelvic floor and the deep muscles of the
 # groin between pubis and femur (without them the rest skin had tunnels through the pelvic outlet
-# and the groin, genus 2), the throat and the scalenes; on the face the cheeks and jaws (the face
-# mask), the eyeballs, eyelids and lower lids, the nasal cartilage, the lips, the chin pad, the
-# tongue, the buccal fat, the ears and the chewing muscles (which are not in the muscle set).
+# and the groin, genus 2), the shoulder blades' muscles, the fold under the buttock, the throat
+# and the scalenes; on the face the cheeks and jaws (the face mask), the eyeballs, eyelids and
+# lower lids, the nasal cartilage, the lips, the chin pad, the floor of the mouth (without it the
+# skin folded onto itself under the chin), the tongue, the buccal fat, the ears and the chewing
+# muscles (which are not in the muscle set).
 # A `hull` filler is the convex hull of bone vertices (optionally only those `above`/`below` a
 # bone-local height and those in `front` of a bone-local depth z); an `ellipsoid` filler is given
 # like a region, optionally turned by `rotate` [degrees about x, then y, then z]; `_r` ellipsoids
@@ -49,6 +51,16 @@ fillers:
     hull: [{bone: rib_cage, below: 0.0}, {bone: lumbar_spine}, {bone: pelvis, above: -0.01}]
   - {name: pelvic_floor, hull: [{bone: pelvis, below: -0.01}]}
   - {name: groin_r, node: pelvis, centre: [-0.098, -0.125, 0.003], radii: [0.02, 0.035, 0.025]}
+  # the shoulder blade's own muscles (supraspinatus, infraspinatus, teres), not in the muscle set:
+  # the hull of each scapula fills its fossae flush with its spine, and the teres the gap below
+  # the back of the deltoid (without them the skin sank into a pit 2-3 cm deep there). A hull is
+  # not mirrored: one per side
+  - {name: rotator_cuff_r, hull: [{bone: scapula_r}]}
+  - {name: rotator_cuff_l, hull: [{bone: scapula_l}]}
+  - {name: teres_r, node: clavicle_r, centre: [-0.12, -0.055, -0.125], radii: [0.028, 0.022, 0.02]}
+  # the upper hamstrings and adductors under the buttock: the gluteus (with its fat, 1.8) met
+  # the thin thigh in a sharp undercut
+  - {name: gluteal_fold_r, node: hip_r, centre: [0.0, -0.09, -0.045], radii: [0.05, 0.04, 0.035]}
   - {name: throat, node: neck, centre: [0.0, 0.07, 0.025], radii: [0.035, 0.07, 0.035]}
   - {name: scalene_r, node: neck, centre: [-0.045, 0.03, 0.035], radii: [0.035, 0.045, 0.03]}
   # the cheeks, chewing muscles and lips over the jaws, spanned from ear to chin: without it the
@@ -64,6 +76,7 @@ fillers:
   - {name: upper_lip, node: head, centre: [0.0, -0.041, 0.108], radii: [0.02, 0.011, 0.0085]}
   - {name: lower_lip, node: head, centre: [0.0, -0.059, 0.106], radii: [0.018, 0.0075, 0.0075]}
   - {name: mentalis, node: head, centre: [0.0, -0.081, 0.099], radii: [0.016, 0.012, 0.006]}
+  - {name: mouth_floor, node: head, centre: [0.0, -0.083, 0.06], radii: [0.032, 0.012, 0.032]}
   - {name: tongue, node: head, centre: [0.0, -0.045, 0.06], radii: [0.028, 0.016, 0.042]}
   - {name: buccal_r, node: head, centre: [-0.041, -0.03, 0.066], radii: [0.008, 0.02, 0.022]}
   - {name: masseter_r, node: head, centre: [-0.053, -0.035, 0.027], radii: [0.0065, 0.028, 0.02], rotate: [-10, 0, 0]}
