@@ -253,6 +253,13 @@ def test_regional_thickness(model, body):
     assert at("thorax", [0.0, 0.1, -0.1]) == pytest.approx(1.0)
 
 
+def _filler_names(specs) -> list[str]:
+    """The name of each filler mesh in :func:`filler_meshes` order: an ``_r`` ellipsoid's left
+    twin follows it (called "l"); hulls are not mirrored."""
+    return [n for spec in specs for n in ([spec["name"]] + (["l"] if spec["name"].endswith("_r")
+                                                            and "hull" not in spec else []))]
+
+
 def test_fillers_mirrored_and_turned(body):
     """``_r`` ellipsoid fillers get a left twin (x -> -x, still outward), and ``rotate`` turns an
     ellipsoid: the nasal dorsum's long axis runs down and forward, 37° from the vertical."""
@@ -260,10 +267,8 @@ def test_fillers_mirrored_and_turned(body):
     from muscletrace.skin.rest import _thickness_data, bind_values, filler_meshes
 
     frame = body.frame(bind_values(body.skeleton))
-    specs = _thickness_data()["fillers"]
     meshes = filler_meshes(body, frame)
-    names = [n for spec in specs for n in ([spec["name"]] + (["l"] if spec["name"].endswith("_r")
-                                                             and "hull" not in spec else []))]
+    names = _filler_names(_thickness_data()["fillers"])
     assert len(meshes) == len(names)
     n = body.skeleton.node_index["head"]
     rot, trans = frame.node_rotations[n], frame.node_translations[n]
@@ -286,9 +291,7 @@ def test_hull_filler_spans_the_chosen_bone_vertices(body):
     from muscletrace.skin.rest import _thickness_data, bind_values, filler_meshes
 
     frame = body.frame(bind_values(body.skeleton))
-    specs = _thickness_data()["fillers"]
-    names = [n for spec in specs for n in ([spec["name"]] + (["l"] if spec["name"].endswith("_r")
-                                                             and "hull" not in spec else []))]
+    names = _filler_names(_thickness_data()["fillers"])
     v, _ = filler_meshes(body, frame)[names.index("face_mask")]
     n = body.skeleton.node_index["head"]
     local = (v - frame.node_translations[n]) @ frame.node_rotations[n]
@@ -300,6 +303,20 @@ def test_hull_filler_spans_the_chosen_bone_vertices(body):
     assert local[:, 2].min() >= 0.0 and local[:, 1].max() <= 0.015
     hull_span = local.max(0) - local.min(0)
     assert np.allclose(hull_span, chosen.max(0) - chosen.min(0), atol=1e-12)
+
+
+def test_the_film_keeps_the_face_the_rest_skin_gave_it(body, model):
+    """In the bind pose the film moves no vertex of the face (the relief region) more than
+    0.3 mm from the rest skin: its distance term weighs RELIEF_DISTANCE_GAIN times more there
+    (coarse, measured 0.15 mm; 1.2 mm at an even weight, which blunted the nose)."""
+    from muscletrace.skin.rest import relief_weight
+
+    frame = body.frame(model.rest.bind_values)
+    face = relief_weight(body, frame, model.rest.vertices) > 0.99
+    assert face.sum() > 100
+    x = model.solve(frame).vertices
+    moved = np.linalg.norm(x - model.rest.vertices, axis=1)[face]
+    assert moved.max() < 0.0003
 
 
 def _face_profile(body, skin):
