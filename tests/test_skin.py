@@ -337,8 +337,8 @@ def _face_profile(body, skin):
 
 
 def test_the_face_has_relief(model, body):
-    """The rest skin keeps the face's relief (coarse: measured 17.5 mm from the nasion to the
-    nose tip, 26 mm from the eyes; the upper lip 7.3 mm in front of the skin below the lips); the
+    """The rest skin keeps the face's relief (coarse: measured 18 mm from the nasion to the
+    nose tip, 26 mm from the eyes; the upper lip 6.8 mm in front of the skin below the lips); the
     whole-body closing alone gave an egg (0 and 8 mm)."""
     z = _face_profile(body, model.rest)
     assert z["nose_tip"] - z["nasion"] > 0.012
@@ -728,7 +728,7 @@ def test_every_bundled_frame(body, model, path):
 def test_default_resolution_rest_skin(body):
     """The default rest skin: closed, genus 0, 30k-60k vertices, its face refined to about half
     the edge length of the body (measured 3.8 against 7.6 mm) and in relief: the nose 22 mm in
-    front of the nasion, the eyes 3.2 mm behind the brow, the upper lip 6.7 mm in front of the
+    front of the nasion, the eyes 3.2 mm behind the brow, the upper lip 6.9 mm in front of the
     skin below the lips."""
     from muscletrace.skin.film import SkinModel
 
