@@ -727,7 +727,7 @@ def test_every_bundled_frame(body, model, path):
 @pytest.mark.slow
 def test_default_resolution_rest_skin(body):
     """The default rest skin: closed, genus 0, 30k-60k vertices, its face refined to about half
-    the edge length of the body (measured 3.8 against 7.6 mm) and in relief: the nose 22 mm in
+    the edge length of the body (measured 3.7 against 7.6 mm) and in relief: the nose 22 mm in
     front of the nasion, the eyes 3.2 mm behind the brow, the upper lip 6.9 mm in front of the
     skin below the lips."""
     from muscletrace.skin.film import SkinModel

@@ -24,7 +24,7 @@ the thighs, so the hands' skin does not fuse with the thighs'):
 5. where the resolution sets :attr:`Resolution.relief_spacing` (the default one), the triangles
    in the relief regions are split in four (red-green refinement, :mod:`.refine`) and their
    vertices put on a field of that spacing there: the face gets about half the edge length of
-   the body (3.8 against 7.6 mm), the few thousand extra vertices where the eye looks first.
+   the body (3.7 against 7.6 mm), the few thousand extra vertices where the eye looks first.
 
 The result is cached in memory and on disk (``$XDG_CACHE_HOME/muscletrace``, keyed by a hash of
 everything it depends on), so the command line starts quickly after the first build.
