@@ -254,15 +254,16 @@ def test_regional_thickness(model, body):
 
 
 def _filler_names(specs) -> list[str]:
-    """The name of each filler mesh in :func:`filler_meshes` order: an ``_r`` ellipsoid's left
-    twin follows it (called "l"); hulls are not mirrored."""
-    return [n for spec in specs for n in ([spec["name"]] + (["l"] if spec["name"].endswith("_r")
-                                                            and "hull" not in spec else []))]
+    """The name of each filler mesh in :func:`filler_meshes` order: an ``_r`` filler's left twin
+    follows it (called "l")."""
+    return [n for spec in specs
+            for n in [spec["name"]] + (["l"] if spec["name"].endswith("_r") else [])]
 
 
 def test_fillers_mirrored_and_turned(body):
-    """``_r`` ellipsoid fillers get a left twin (x -> -x, still outward), and ``rotate`` turns an
-    ellipsoid: the nasal dorsum's long axis runs down and forward, 37° from the vertical."""
+    """``_r`` fillers get a left twin (x -> -x, still outward; a hull's from the ``_l`` bones),
+    and ``rotate`` turns an ellipsoid: the nasal dorsum's long axis runs down and forward, 37°
+    from the vertical."""
     from muscletrace.mesh import signed_volume
     from muscletrace.skin.rest import _thickness_data, bind_values, filler_meshes
 
@@ -277,6 +278,13 @@ def test_fillers_mirrored_and_turned(body):
     assert np.allclose(right.mean(0), [-0.031, 0.03, 0.09], atol=1e-4)
     assert np.allclose(left.mean(0), [0.031, 0.03, 0.09], atol=1e-4)
     assert signed_volume(*meshes[i]) > 0 and signed_volume(*meshes[i + 1]) > 0
+    # an ``_r`` hull's twin is the hull of the ``_l`` bones: the left scapula's
+    i = names.index("rotator_cuff_r")
+    (vr, fr), (vl, fl) = meshes[i], meshes[i + 1]
+    left = frame.bones["scapula_l"].vertices
+    assert np.min(np.linalg.norm(vl[:, None] - left[None], axis=2), axis=1).max() < 1e-12
+    assert np.allclose(vl.mean(0), vr.mean(0) * [-1, 1, 1], atol=1e-6)
+    assert signed_volume(vr, fr) > 0 and signed_volume(vl, fl) > 0
     v = (meshes[names.index("nasal_dorsum")][0] - trans) @ rot
     c = v - v.mean(0)
     axis = np.linalg.eigh(c.T @ c)[1][:, -1]

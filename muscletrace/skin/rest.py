@@ -35,7 +35,7 @@ from __future__ import annotations
 import hashlib
 import logging
 from dataclasses import dataclass
-from functools import cache
+from functools import cache, partial
 from importlib import resources
 
 import numpy as np
@@ -238,20 +238,23 @@ def filler_meshes(body, frame) -> list[tuple[np.ndarray, np.ndarray]]:
     out = []
     for spec in data.get("fillers", []):
         if "hull" in spec:
-            pts = []
-            for part in spec["hull"]:
-                bone = body.bones[part["bone"]]
-                local = bone.mesh.vertices
-                keep = np.ones(len(local), bool)
-                if "above" in part:
-                    keep &= local[:, 1] >= part["above"]
-                if "below" in part:
-                    keep &= local[:, 1] <= part["below"]
-                if "front" in part:
-                    keep &= local[:, 2] >= part["front"]
-                n = body.bone_nodes[part["bone"]]
-                pts.append(local[keep] @ frame.node_rotations[n].T + frame.node_translations[n])
-            out.append(_hull(np.concatenate(pts)))
+            sides = [str] + ([mirror_name] if spec["name"].endswith("_r") else [])
+            for side in sides:
+                pts = []
+                for part in spec["hull"]:
+                    name = side(part["bone"])
+                    local = body.bones[name].mesh.vertices
+                    keep = np.ones(len(local), bool)
+                    if "above" in part:
+                        keep &= local[:, 1] >= part["above"]
+                    if "below" in part:
+                        keep &= local[:, 1] <= part["below"]
+                    if "front" in part:
+                        keep &= local[:, 2] >= part["front"]
+                    n = body.bone_nodes[name]
+                    pts.append(local[keep] @ frame.node_rotations[n].T
+                               + frame.node_translations[n])
+                out.append(_hull(np.concatenate(pts)))
         else:
             v, f = _ellipsoid(np.array(spec["centre"], float), np.array(spec["radii"], float),
                               spec.get("rotate"))
@@ -658,7 +661,7 @@ def _refine_relief(body, frame, res: Resolution, field: GridSDF, verts: np.ndarr
     field of :attr:`Resolution.relief_spacing` there, and relax the refined triangles."""
     from .refine import refine
 
-    weight = _regions_weight(body, frame, relief_regions())
+    weight = partial(relief_weight, body, frame)
     fine = _field(body, frame, res.relief_spacing, res.field_spacing,
                   box=_relief_box(body, frame))
     blended = _BlendedField(field, fine, weight)

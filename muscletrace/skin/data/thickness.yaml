@@ -42,8 +42,8 @@ regions:
 # muscles (which are not in the muscle set).
 # A `hull` filler is the convex hull of bone vertices (optionally only those `above`/`below` a
 # bone-local height and those in `front` of a bone-local depth z); an `ellipsoid` filler is given
-# like a region, optionally turned by `rotate` [degrees about x, then y, then z]; `_r` ellipsoids
-# are mirrored to the left. Fillers only shape the rest skin: per frame the skin keeps, vertex by
+# like a region, optionally turned by `rotate` [degrees about x, then y, then z]. `_r` fillers
+# are mirrored to the left (a hull's `_r` bones become their `_l` twins). Fillers only shape the rest skin: per frame the skin keeps, vertex by
 # vertex, the distance to the nearest muscle or bone that it had at rest.
 fillers:
   - {name: thorax, hull: [{bone: rib_cage}, {bone: thoracic_spine}]}
@@ -53,10 +53,8 @@ fillers:
   - {name: groin_r, node: pelvis, centre: [-0.098, -0.125, 0.003], radii: [0.02, 0.035, 0.025]}
   # the shoulder blade's own muscles (supraspinatus, infraspinatus, teres), not in the muscle set:
   # the hull of each scapula fills its fossae flush with its spine, and the teres the gap below
-  # the back of the deltoid (without them the skin sank into a pit 2-3 cm deep there). A hull is
-  # not mirrored: one per side
+  # the back of the deltoid (without them the skin sank into a pit 2-3 cm deep there)
   - {name: rotator_cuff_r, hull: [{bone: scapula_r}]}
-  - {name: rotator_cuff_l, hull: [{bone: scapula_l}]}
   - {name: teres_r, node: clavicle_r, centre: [-0.12, -0.055, -0.125], radii: [0.028, 0.022, 0.02]}
   # the upper hamstrings and adductors under the buttock: the gluteus (with its fat, 1.8) met
   # the thin thigh in a sharp undercut
