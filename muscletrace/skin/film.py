@@ -52,7 +52,12 @@ independent.
 
 Last, a self-contact pass (:mod:`.contact`) finds the skin's own crossing triangles where two
 sheets meet and pushes them apart, out of the crease, re-applying the tissue constraints after
-each round (:data:`CONTACT_ROUNDS`; the round with the fewest crossings is kept).
+each round (:data:`CONTACT_ROUNDS`; the round with the fewest crossings is kept). A vertex of a
+crossing face counts as pressed from then on, so its floor against the tissue is
+:data:`CONTACT_FLOOR`, not half its thickness: the two sheets need that room, and with the
+larger floor the constraints pushed them straight back through each other (at the default
+resolution this alone took elbow_bend's frame 31 from 433 crossing face pairs to 315, nunchaku's
+frame 1 from 952 to 550).
 
 What this does not do (measured, see the tests marked xfail): deep creases (140° elbow, 150°
 knee, the chambered kick) still leave crossing face pairs (the contact pass removes about half
@@ -84,7 +89,7 @@ log = logging.getLogger(__name__)
 REFERENCE_LENGTH = 0.01
 
 #: bump when the binding or the bone grids change, so stale disk caches are ignored
-BINDING_VERSION = 13
+BINDING_VERSION = 14
 
 #: in the relief regions (the face: rigid on the skull, its skin held by retaining ligaments
 #: and shaped by the rest skin's fillers) the distance term weighs this many times more, so the
@@ -151,8 +156,11 @@ BINDING_POSES = (
 BIND_MARGIN = {KIND_BONE: 0.03, KIND_TUBE: 0.008, KIND_SHEET: 0.035}
 
 #: ... or when it comes within this distance of the vertex at all (creases: the other limb's
-#: tissue must be seen by the whole crease, not only by the vertices deepest inside it)
-BIND_REACH = 0.02
+#: tissue must be seen by the whole crease, not only by the vertices deepest inside it; and a
+#: muscle under another, as the brachialis under the biceps, must be seen where the skin in a
+#: crease is pressed down to it: at 2 cm, 626 vertices of eight frames of the bundled motions
+#: ended more than 1 mm inside tissue, at 3 cm 496)
+BIND_REACH = 0.03
 
 
 def _nested_dissection(adjacency: sparse.csr_matrix, points: np.ndarray,
@@ -584,12 +592,16 @@ class SkinModel:
         first[inv[::-1]] = np.arange(len(v))[::-1]
         return verts, most, normal[first]
 
-    def _constrain(self, x: np.ndarray, query: FrameQuery, h: np.ndarray, q, rounds: int = 3):
+    def _constrain(self, x: np.ndarray, query: FrameQuery, h: np.ndarray, q, rounds: int = 3,
+                   touching: np.ndarray | None = None):
         """Hard one-sided constraints after a solve: every vertex on its own side of the
         bisector between own and foreign tissue (by :attr:`gap`), and no nearer to any tissue
-        than its floor (half its thickness, 0.5-3 mm). A vertex held by both slides along the
-        bisector, out of the crease. ``q`` is the query at x; only the vertices that move are
-        queried again. Returns x and the final query."""
+        than its floor (half its thickness, 0.5-3 mm; :data:`CONTACT_FLOOR` where the skin is
+        pressed against another part of the body, and for the ``touching`` vertices (boolean,
+        V): those of the skin's own sheets that have crossed, which the self-contact pass
+        pushes towards their tissue). A vertex held by both slides along the bisector, out of
+        the crease. ``q`` is the query at x; only the vertices that move are queried again.
+        Returns x and the final query."""
         free_floor = np.minimum(np.clip(FLOOR_FRACTION * h, 0.0005, 0.003), h)
         for _ in range(rounds):
             do, go, df, gf = q
@@ -597,7 +609,8 @@ class SkinModel:
             phi = self._phi(do, df, h)
             pressed = self._pressed(q, h, phi)
             contact = pressed & (phi < self.gap)
-            floor = np.where(pressed, CONTACT_FLOOR, free_floor)
+            floor = np.where(pressed if touching is None else pressed | touching,
+                             CONTACT_FLOOR, free_floor)
             dn = np.minimum(do, df)
             low = dn < floor
             moved = contact | low
@@ -639,6 +652,7 @@ class SkinModel:
         rounds = 0
         tracker = CrossingTracker(self.contact, x)
         pairs = tracker.pairs
+        touching = np.zeros(len(x), bool)
         for rounds in range(CONTACT_ROUNDS + 1):
             if best is None or len(pairs) < best[0]:
                 best = (len(pairs), x, q)
@@ -646,7 +660,11 @@ class SkinModel:
                 break
             before = x
             x, moved = self.contact.push(x, pairs)
-            x, q = self._constrain(x, query, h, self._requery(query, x, q, moved))
+            # a sheet pushed off another may come as near its tissue as a pressed one: the
+            # free floor (half the thickness) would push it straight back through the other
+            touching[self.faces[pairs.ravel()].ravel()] = True
+            x, q = self._constrain(x, query, h, self._requery(query, x, q, moved),
+                                   touching=touching)
             pairs = tracker.update(x, np.any(x != before, axis=1))
         return best[1], best[2], rounds
 
