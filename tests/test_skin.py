@@ -435,7 +435,7 @@ def test_weights_steer_the_film(body, model):
 
 
 @pytest.mark.xfail(strict=True, reason="measured: the mean distance to the tissue grows with "
-                   "distance_weight (8.51 -> 8.98 -> 9.10 mm for 2 -> 10 -> 100 with the elbow "
+                   "distance_weight (8.50 -> 8.96 -> 9.09 mm for 2 -> 10 -> 100 with the elbow "
                    "at 70°, coarse): the distance term pulls to the thickness offset, and "
                    "the membrane term alone pulls the skin inwards")
 def test_distance_weight_reduces_the_mean_distance_literally(body):
@@ -516,19 +516,29 @@ def test_biceps_bulge_grows_more_with_k(arm_girths):
     assert girth["1.5", 31] - girth["1.5", 1] > girth["1.0", 31] - girth["1.0", 1]
 
 
+@pytest.fixture(scope="module")
+def elbow_140(body):
+    """The skin's stats at 140° elbow flexion (coarse)."""
+    return _skin(body, _pose(body, **ELBOW_140))[2]
+
+
+def test_no_penetration_at_140_degree_elbow(elbow_140):
+    """The skin in the crease of a 140° elbow stays out of the tissue (coarse: 0.53 mm deep at
+    most; 1.3 mm before crossing sheets could come as near their tissue as pressed ones)."""
+    assert elbow_140["max_penetration"] <= 0.001
+
+
 @pytest.mark.xfail(strict=True, reason="measured at the coarse resolution: 140° elbow flexion "
-                   "leaves 77 self-intersecting face pairs in the elbow crease after the "
-                   "self-contact pass, penetration 1.3 mm; the crease needs contact that "
-                   "converges where the tissue leaves no room (30 contact rounds reach 0 "
-                   "crossings here but not in the bundled motions' guard poses)")
-def test_no_penetration_or_self_intersection_at_140_degree_elbow(body):
-    _, _, st = _skin(body, _pose(body, **ELBOW_140))
-    assert st["max_penetration"] <= 0.001 and st["self_intersections"] == 0
+                   "leaves 56 self-intersecting face pairs in the elbow crease after the "
+                   "self-contact pass; the crease needs contact that converges where the "
+                   "tissue leaves no room")
+def test_no_self_intersection_at_140_degree_elbow(elbow_140):
+    assert elbow_140["self_intersections"] == 0
 
 
 @pytest.mark.xfail(strict=True, reason="measured at the coarse resolution: 150° knee flexion "
-                   "leaves 362 self-intersecting face pairs where the calf folds onto the "
-                   "hamstrings and 4.3 mm penetration where those muscles overlap by up to 17 mm")
+                   "leaves 345 self-intersecting face pairs where the calf folds onto the "
+                   "hamstrings and 3.1 mm penetration where those muscles overlap by up to 17 mm")
 def test_no_penetration_or_self_intersection_at_150_degree_knee(body):
     _, _, st = _skin(body, _pose(body, **KNEE_150))
     assert st["max_penetration"] <= 0.001 and st["self_intersections"] == 0
@@ -701,11 +711,12 @@ def test_export_user_errors(tmp_path):
 
 @pytest.mark.slow
 @pytest.mark.xfail(strict=True, reason="measured at the coarse resolution (every third frame): "
-                   "elbow_bend has 12-96 crossing face pairs and up to 1.9 mm penetration (the "
-                   "coarse fist, and the elbow crease from about 110° on), example_wave 0-110 "
-                   "pairs and up to 1.4 mm (the raised arm), knee_kick 201-682 pairs and "
-                   "4.2-9.8 mm (the guard's elbows, the chambered knee), nunchaku 86-317 pairs "
-                   "and 2.7-27 mm (the guard, the arm across the chest)")
+                   "elbow_bend has 12-75 crossing face pairs and up to 0.8 mm penetration (the "
+                   "coarse thumb, and the elbow crease from about 110° on), example_wave 0-83 "
+                   "pairs and up to 0.8 mm (the raised arm), knee_kick 171-510 pairs and "
+                   "2.4-9.4 mm (the guard's elbows, the chambered knee), nunchaku 68-219 pairs "
+                   "and 2.6-10 mm (the guard, the arm across the chest); in every frame "
+                   "elbow_bend reaches 2.5 mm (frame 30) and example_wave 1.6 mm (frame 6)")
 @pytest.mark.parametrize("path", ALL_MOTIONS, ids=ALL_IDS)
 def test_every_bundled_frame_clean(body, path):
     from muscletrace.frame import evaluate

@@ -89,7 +89,7 @@ log = logging.getLogger(__name__)
 REFERENCE_LENGTH = 0.01
 
 #: bump when the binding or the bone grids change, so stale disk caches are ignored
-BINDING_VERSION = 14
+BINDING_VERSION = 17
 
 #: in the relief regions (the face: rigid on the skull, its skin held by retaining ligaments
 #: and shaped by the rest skin's fillers) the distance term weighs this many times more, so the
@@ -146,6 +146,22 @@ BINDING_POSES = (
     {"shoulder_r.abduction": 100, "shoulder_r.rotation": -80, "elbow_r.flexion": 100,
      "shoulder_l.abduction": 100, "shoulder_l.rotation": -80, "elbow_l.flexion": 100},
     {"shoulder_r.flexion": 150, "shoulder_l.flexion": 150},
+    # the arm across the chest, and held in against the side with the elbow bent (nunchaku's
+    # guard): without them the skin of the upper arm did not see the pectoralis, nor the chest's
+    # the triceps, and sank into them (coarse: nunchaku frame 40, 27 -> 5.6 mm; frame 58,
+    # 12 -> 6.5 mm)
+    {"shoulder_r.flexion": 45, "shoulder_r.abduction": -30, "shoulder_r.rotation": 20,
+     "elbow_r.flexion": 75, "shoulder_l.flexion": 45, "shoulder_l.abduction": -30,
+     "shoulder_l.rotation": 20, "elbow_l.flexion": 75},
+    {"shoulder_r.flexion": 20, "shoulder_r.abduction": -25, "shoulder_r.rotation": 30,
+     "elbow_r.flexion": 90, "shoulder_l.flexion": 20, "shoulder_l.abduction": -25,
+     "shoulder_l.rotation": 30, "elbow_l.flexion": 90},
+    # the chin tucked and turned (a fighting guard), and the hips extended (the standing leg of a
+    # kick): the skin under the jaw sank into the neck's muscles, the buttock's into the
+    # hamstrings (coarse, knee_kick frame 19: 11.3 -> 3.7 mm)
+    {"neck.flexion": 25, "head.flexion": 15, "neck.rotation": -25, "head.rotation": -15},
+    {"neck.flexion": 25, "head.flexion": 15, "neck.rotation": 25, "head.rotation": 15},
+    {"hip_r.flexion": -25, "hip_l.flexion": -25},
     {"shoulder_r.abduction": 0, "shoulder_l.abduction": 0},
 )
 
