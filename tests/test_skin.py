@@ -715,8 +715,8 @@ def test_export_user_errors(tmp_path):
                    "coarse thumb, and the elbow crease from about 110° on), example_wave 0-83 "
                    "pairs and up to 0.8 mm (the raised arm), knee_kick 171-510 pairs and "
                    "2.4-9.4 mm (the guard's elbows, the chambered knee), nunchaku 68-219 pairs "
-                   "and 2.6-10 mm (the guard, the arm across the chest); in every frame "
-                   "elbow_bend reaches 2.5 mm (frame 30) and example_wave 1.6 mm (frame 6)")
+                   "and 2.6-10 mm (the guard, the arm across the chest); over every frame "
+                   "example_wave reaches 1.6 mm (frame 6)")
 @pytest.mark.parametrize("path", ALL_MOTIONS, ids=ALL_IDS)
 def test_every_bundled_frame_clean(body, path):
     from muscletrace.frame import evaluate
@@ -727,6 +727,20 @@ def test_every_bundled_frame_clean(body, path):
         frame = evaluate(motion, f, body=body)
         _, st = skin_for_frame(body, frame, motion.body.skin, resolution=RES)
         assert st["self_intersections"] == 0 and st["max_penetration"] <= 0.001
+
+
+@pytest.mark.slow
+def test_no_penetration_in_any_elbow_bend_frame(body):
+    """The skin of every frame of the elbow bend (0° to 140°) stays out of the tissue (coarse:
+    0.93 mm deep at most, frames 1-31)."""
+    from muscletrace.frame import evaluate
+    from muscletrace.motion import load_motion
+
+    motion = load_motion(ELBOW)
+    for f in motion.frames:
+        frame = evaluate(motion, f, body=body)
+        _, st = skin_for_frame(body, frame, motion.body.skin, resolution=RES)
+        assert st["max_penetration"] <= 0.001, f
 
 
 @pytest.mark.slow
