@@ -16,7 +16,8 @@ the outer side of the other. Per round:
 3. *Response*: for a crossing pair of faces A, B that face each other, every corner of A behind
    B's plane (or nearer to it than the gap) moves by half the shortfall out of the crease: along
    the sum of the two faces' normals, which points out of the V the two sheets make and away
-   from both tissues (along B's normal where the sheets are parallel); the same for B. The moves
+   from both tissues (along B's normal where the sheets are nearly parallel: their normals more
+   than about 145° apart, :data:`OPENING`); the same for B. The moves
    of a vertex are averaged over its pairs (the Jacobi form of position-based contact, Müller et
    al., "Position based dynamics", 2007). Crossing faces that
    do not face each other are a fold of one sheet: their corners move to the mean of their
@@ -41,8 +42,10 @@ REACH = 1.25
 SAME_SHEET = 1.2
 
 #: a crossing corner slides out of the crease along the sum of the two faces' normals when that
-#: sum is at least this long (the sheets meet in a V), else along the other face's normal
-OPENING = 0.3
+#: sum is at least this long (the sheets meet in a V, their normals less than about 145° apart),
+#: else along the other face's normal (coarse, every third bundled frame: at 0.3, about 171°,
+#: 11,082 crossing face pairs were left; at 0.6, 9,551, and the deepest vertex 10.4 -> 7.1 mm)
+OPENING = 0.6
 
 #: the longest move (m) of a vertex in one round
 MAX_STEP = 0.01
