@@ -500,7 +500,7 @@ def arm_girths(body, model):
 
 def test_biceps_bulge_shows_in_the_skin(arm_girths):
     """The upper arm's girth grows from 0° to 140° with either k (coarse: measured 15.1 and
-    14.9 mm), and the thicker build is thicker throughout."""
+    13.1 mm), and the thicker build is thicker throughout."""
     girth = arm_girths
     for k in ("1.0", "1.5"):
         assert girth[k, 31] - girth[k, 1] > 0.005
@@ -508,7 +508,7 @@ def test_biceps_bulge_shows_in_the_skin(arm_girths):
 
 
 @pytest.mark.xfail(strict=True, reason="measured at the coarse resolution: the girth grows "
-                   "15.1 mm with k = 1.0 and 14.9 mm with k = 1.5 (before the forearm's twist "
+                   "15.1 mm with k = 1.0 and 13.1 mm with k = 1.5 (before the forearm's twist "
                    "was spread along it, 15.1 and 15.8 mm); see the default-resolution test for "
                    "why the skin's girth need not grow more with k")
 def test_biceps_bulge_grows_more_with_k(arm_girths):
@@ -733,7 +733,7 @@ def test_every_bundled_frame_clean(body, path):
 @pytest.mark.parametrize("path", [
     pytest.param(ELBOW, marks=pytest.mark.xfail(
         strict=True, reason="measured at the coarse resolution: one vertex of the crease is "
-        "1.18 mm inside the forearm flexors at frame 30 (the other frames: 0.93 mm at most)")),
+        "1.18 mm inside the forearm flexors at frame 30 (the other frames: 0.6 mm at most)")),
     WAVE], ids=["elbow_bend", "example_wave"])
 def test_no_penetration_in_any_frame(body, path):
     """The skin of every frame stays out of the tissue (coarse: example_wave 0.78 mm deep at
@@ -884,8 +884,8 @@ def test_default_resolution_fist_is_covered(body):
 
 @pytest.mark.slow
 @pytest.mark.xfail(strict=True, reason="measured at the default resolution: the upper-arm girth "
-                   "grows 14.8 mm (30.2 -> 31.7 cm) from 0° to 140° with k = 1.0 but only 11.0 mm "
-                   "(38.6 -> 39.7 cm) with k = 1.5 (at the coarse resolution 15.1 vs 14.9 mm). "
+                   "grows 14.7 mm (30.2 -> 31.7 cm) from 0° to 140° with k = 1.0 but only 10.9 mm "
+                   "(38.6 -> 39.7 cm) with k = 1.5 (at the coarse resolution 15.1 vs 13.1 mm). "
                    "The skin keeps 4-10 mm from the muscles all round that section in all four "
                    "cases; the muscles' convex hull there grows more with k (21.8 vs 26.1 mm) "
                    "but the triceps thins much more (its section's hull perimeter "
