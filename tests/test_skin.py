@@ -1,6 +1,6 @@
 """The skin: rest mesh, bound distance queries, the per-frame film, self-intersections, export.
 
-Everything runs at the coarse resolution (about 6.5k vertices) with a private cache folder, so the
+Everything runs at the coarse resolution (about 6.7k vertices) with a private cache folder, so the
 first test builds the rest skin and the binding (about 20 s) and the rest reuse them. Checks that
 need every frame of the bundled motions or the default resolution are marked ``slow``.
 """

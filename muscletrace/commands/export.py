@@ -51,7 +51,7 @@ def register(sub) -> None:
     p.add_argument("--parts", default=",".join(PARTS), metavar="LIST",
                    help="comma-separated groups to write: skin, muscles, bones (default all)")
     p.add_argument("--skin-resolution", choices=("default", "coarse"), default="default",
-                   help="skin mesh resolution (default: about 42k vertices; coarse: about 6.5k)")
+                   help="skin mesh resolution (default: about 40k vertices; coarse: about 6.7k)")
     p.set_defaults(func=run)
 
 

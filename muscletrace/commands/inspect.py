@@ -36,7 +36,7 @@ def register(sub) -> None:
     add_set_argument(p)
     p.add_argument("--json", action="store_true", help="JSON Lines, one object per frame")
     p.add_argument("--skin-resolution", choices=("default", "coarse"), default="default",
-                   help="skin mesh to measure: default (about 42k vertices) or coarse (about 6.5k)")
+                   help="skin mesh to measure: default (about 40k vertices) or coarse (about 6.7k)")
     p.add_argument("--no-skin", action="store_true",
                    help="leave the skin out (no \"skin\" object; much faster)")
     p.set_defaults(func=run)

@@ -50,8 +50,8 @@ def register(subparsers) -> None:
     p.add_argument("--look", choices=LOOK_NAMES, default="anatomy",
                    help="anatomy (bones + muscles), skin, xray (through a translucent skin)")
     p.add_argument("--skin-resolution", choices=SKIN_RESOLUTIONS, default=None,
-                   help="skin mesh for the skin and xray looks: default (about 42k vertices) or "
-                        "coarse (about 6.5k); default: coarse for the ci preset, else default")
+                   help="skin mesh for the skin and xray looks: default (about 40k vertices) or "
+                        "coarse (about 6.7k); default: coarse for the ci preset, else default")
     p.add_argument("--variant", choices=VARIANT_NAMES, default="auto",
                    help="Mitsuba variant (auto: cuda_ad_rgb, else llvm_ad_rgb, else scalar_rgb)")
     p.add_argument("--seed", type=int, default=0, metavar="N", help="sampler seed (default 0)")

@@ -49,7 +49,7 @@ class RenderOptions:
     preview_png: bool = False
     aov_samples: int = 2
     max_depth: int | None = None
-    skin_resolution: str = "default"  # default (about 42k vertices) | coarse (about 6.5k)
+    skin_resolution: str = "default"  # default (about 40k vertices) | coarse (about 6.7k)
 
 
 def stage_of(motion: Any, body: Any, evaluate) -> Stage:

@@ -92,7 +92,7 @@ def skin_for_frame(body, frame, settings=None, resolution: str = "default",
     settings
         ``motion.body.skin`` (:class:`muscletrace.motion.schema.SkinSettings`); defaults if None.
     resolution
-        ``"default"`` (about 42k vertices) or ``"coarse"`` (about 6.5k).
+        ``"default"`` (about 40k vertices) or ``"coarse"`` (about 6.7k).
     values
         The frame's channel values; only needed with ``continuation`` (default
         ``frame.channel_values`` when the frame carries them).

@@ -81,7 +81,7 @@ from ..mesh import Mesh, cross3, is_closed_oriented, vertex_adjacency, vertex_no
 from .contact import CrossingTracker, SelfContact
 from .queries import (KIND_BONE, KIND_SHEET, KIND_TUBE, Binding, FrameQuery, RayParity,
                       TissueModel, candidate_pairs)
-from .rest import RestSkin, resolution, rest_skin
+from .rest import RestSkin, relief_weight, resolution, rest_skin
 
 log = logging.getLogger(__name__)
 
@@ -368,8 +368,6 @@ class SkinModel:
         self.reference_thickness = REFERENCE_THICKNESS
         self.laplacian = cotangent_laplacian(v0, self.faces)
         self.areas = vertex_areas(v0, self.faces)
-        from .rest import relief_weight
-
         gain = 1.0 + (RELIEF_DISTANCE_GAIN - 1.0) * relief_weight(body, bind, v0)
         self.mass = gain * self.areas / REFERENCE_LENGTH**2
         self.order = _nested_dissection(self.adjacency, v0)
@@ -455,8 +453,9 @@ class SkinModel:
 
     def _bind(self, v0: np.ndarray) -> Binding:
         """Pairs (vertex, primitive) that can be the nearest tissue of a vertex: those within
-        :data:`BIND_MARGIN` (by kind) of the nearest one in any of :data:`BINDING_POSES`, and, for tissue
-        the vertex does not lie over in the bind pose, any within :data:`BIND_REACH`.
+        :data:`BIND_MARGIN` (by kind) of the nearest one in any of :data:`BINDING_POSES`, and,
+        for tissue the vertex does not lie over in the bind pose, any within
+        :data:`BIND_REACH`.
 
         A vertex's *own* tissue is the muscles and bone nodes it is bound to in the bind pose
         (the first binding pose), and its nearest bone node; the rest is *foreign*."""

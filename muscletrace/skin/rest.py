@@ -86,8 +86,8 @@ class Resolution:
 
 
 RESOLUTIONS = {
-    # the spacings that gave 40,000 and 7,000 vertices before the face had relief (now 41,754
-    # with the face refined, and 6,757 with the hands and toes)
+    # the spacings that gave 40,000 and 7,000 vertices before the face had relief (now 40,480
+    # with the face refined, and 6,671 with the hands and toes)
     "default": Resolution("default", 0.00839866, 0.004, 0.003, 0.002),
     "coarse": Resolution("coarse", 0.01982015, 0.006, 0.004, thin_dilation=0.01),
 }
