@@ -192,6 +192,11 @@ def test_self_intersections_counted_exactly():
     finally:
         mp.undo()
     assert np.array_equal(np.sort(brute, axis=0), np.sort(pairs, axis=0))
+    # only the pairs with one of some faces: those of the pairs found, and no others
+    among = np.zeros(len(f2), bool)
+    among[pairs[::3, 0]] = True
+    some = intersecting_pairs(v2, f2, among=among)
+    assert _pair_set(some) == _pair_set(pairs[among[pairs].any(1)])
 
 
 # -- the rest skin ----------------------------------------------------------------------------

@@ -101,10 +101,8 @@ class SelfContact:
         if among is None:
             pairs = tree.query_pairs(reach, output_type="ndarray")
         else:
-            lists = tree.query_ball_point(x[among], reach, workers=2, return_sorted=False)
-            counts = np.fromiter((len(v) for v in lists), np.int64, len(lists))
-            other = np.concatenate([np.asarray(v, np.int64) for v in lists])
-            pairs = np.stack([np.repeat(among, counts), other], 1)
+            near = cKDTree(x[among]).sparse_distance_matrix(tree, reach, output_type="ndarray")
+            pairs = np.stack([among[near["i"]], near["j"]], 1).astype(np.int64)
             pairs = pairs[pairs[:, 0] != pairs[:, 1]]
         if not len(pairs):
             return np.zeros(0, np.int64)
@@ -175,8 +173,9 @@ class CrossingTracker:
 
     A pair of vertices neither of which moved is as near or far as before, so the broad phase
     over the pairs with a moved vertex finds the near vertices that a broad phase over the whole
-    skin would find anew; the faces round them and those that crossed before are tested
-    exactly. (So it finds every pair the whole-skin search finds, and a few more: faces that
+    skin would find anew; of the faces round them and those that crossed before, the pairs
+    with a moved corner are tested exactly, and a pair none of whose corners moved keeps its
+    state. (So it finds every pair the whole-skin search finds, and a few more: faces that
     still cross after their corners stopped being near another sheet's by the broad phase's
     measure.)
     """
@@ -198,7 +197,12 @@ class CrossingTracker:
             self.pairs = np.zeros((0, 2), np.int64)
             return self.pairs
         sub = np.unique(c.vertex_faces[verts].indices)
-        self.pairs = sub[intersecting_pairs(x, c.faces[sub])]
+        # a pair of faces none of whose corners moved crosses as before: test only the others
+        stirred = moved[c.faces].any(1)
+        kept = self.pairs[~stirred[self.pairs].any(1)] if len(self.pairs) else self.pairs
+        new = sub[intersecting_pairs(x, c.faces[sub], among=stirred[sub])]
+        both = np.concatenate([kept, np.sort(new, axis=1)]) if len(kept) else new
+        self.pairs = np.unique(both, axis=0) if len(both) else both.reshape(0, 2)
         return self.pairs
 
 

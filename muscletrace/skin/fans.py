@@ -11,7 +11,10 @@ to the fan's triangle mesh itself:
 
 - per fan and frame, a k-d tree over :data:`SAMPLES` points on each face; a point's candidates
   are the faces of its :data:`CANDIDATES` nearest samples (a long thin face is found from
-  anywhere along it, which the nearest centroids miss);
+  anywhere along it, which the nearest centroids miss); the tree is searched only within
+  :data:`FAR` of a point (a nearest-neighbour search from far away visits most of the tree:
+  unbounded it took about seven times as long), and a point with no sample that near is
+  measured on a second tree over the faces' centroids;
 - the exact point-triangle distance to each (Ericson's closest point, vectorised), the least
   one kept; points further than :data:`FAR` from every sample keep the nearest sample's;
 - inside or outside by the parity of the fan mesh's crossings along a ray
@@ -42,8 +45,9 @@ CANDIDATES = 16
 SAMPLES = np.array([[1 / 3, 1 / 3, 1 / 3], [0.5, 0.5, 0.0], [0.0, 0.5, 0.5], [0.5, 0.0, 0.5],
                     [0.8, 0.1, 0.1], [0.1, 0.8, 0.1], [0.1, 0.1, 0.8]])
 
-#: points further than this (m) from every sample of a fan get the nearest sample's distance
-#: (at most a face's size too far), not the exact one: only the side they are on matters there
+#: points further than this (m) from every sample of a fan get the nearest face centroid's
+#: distance (at most a face's size too far), not the exact one: only the side they are on
+#: matters there
 FAR = 0.04
 
 #: points further than this (m) from a fan's surface are taken to be outside it
@@ -58,6 +62,7 @@ class FanPose:
     trees: list  # per fan a k-d tree over points sampled on its faces ...
     sample_face: list  # ... and the face of each sample
     parity: list  # per fan a :class:`.queries.RayParity`
+    centroids: list  # per fan a k-d tree over its face centroids (for points far from it)
 
     def pairs(self, points: np.ndarray, fans: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Signed distance (P,), negative inside, and unit gradient (P, 3) from points (P, 3) to
@@ -74,18 +79,28 @@ class FanPose:
                 continue
             p = points[sel]
             workers = 2 if len(p) > 4096 else 1
-            # far from the fan its nearest sample's distance will do: then only its sign counts
-            dist, first = tree.query(p, k=1, workers=workers)
-            w = p - tree.data[first]
-            normal = w.copy()
+            # the candidate samples, searched only within FAR (unbounded, a search from far
+            # away visits most of the tree); missing neighbours come back as index n
+            k = min(CANDIDATES, len(self.sample_face[j]))
+            sd, idx = tree.query(p, k=k, workers=workers, distance_upper_bound=FAR)
+            sd, idx = sd.reshape(len(p), k), idx.reshape(len(p), k)
+            dist = sd[:, 0].copy()
             near = np.flatnonzero(dist < FAR)
+            far = np.flatnonzero(dist >= FAR)
+            w = np.empty_like(p)
+            normal = np.empty_like(p)
+            if len(far):
+                # far from the fan its nearest centroid's distance will do: only its sign counts
+                dist[far], first = self.centroids[j].query(p[far], k=1, workers=workers)
+                w[far] = p[far] - self.centroids[j].data[first]
+                normal[far] = w[far]
             if len(near):
-                k = min(CANDIDATES, len(self.sample_face[j]))
-                _, idx = tree.query(p[near], k=k, workers=workers)
+                idx = idx[near]
+                idx = np.where(idx < tree.n, idx, idx[:, :1])
                 # the distinct faces of each point's samples, sorted by point
                 nf = len(self.corners[j])
                 key = np.unique((np.arange(len(near))[:, None] * nf
-                                 + self.sample_face[j][idx.reshape(len(near), k)]).ravel())
+                                 + self.sample_face[j][idx]).ravel())
                 row, face = key // nf, key % nf
                 tri = self.corners[j][face]
                 q = p[near][row]
@@ -128,14 +143,15 @@ class FanMeshes:
         """The fans at one frame, from all muscle meshes' vertices concatenated."""
         from .queries import RayParity
 
-        corners, trees, parity = [], [], []
+        corners, trees, parity, centroids = [], [], [], []
         for verts, faces in zip(self.vertices, self.faces):
             v = muscle_vertices[verts]
             tri = v[faces]
             corners.append(tri)
             trees.append(cKDTree(np.einsum("sk,fkj->fsj", SAMPLES, tri).reshape(-1, 3)))
+            centroids.append(cKDTree(tri.mean(1)))
             parity.append(RayParity(v, faces))
-        return FanPose(corners, trees, self.sample_face, parity)
+        return FanPose(corners, trees, self.sample_face, parity, centroids)
 
 
 __all__ = ["CANDIDATES", "FAR", "SIGN_BAND", "FanMeshes", "FanPose"]

@@ -39,9 +39,9 @@ def _unique(x: np.ndarray) -> np.ndarray:
 
 
 def candidate_face_pairs(vertices: np.ndarray, faces: np.ndarray,
-                         cell: float | None = None) -> np.ndarray:
+                         cell: float | None = None, among: np.ndarray | None = None) -> np.ndarray:
     """Pairs (P, 2) of distinct faces (i < j) whose bounding boxes overlap, found with a uniform
-    grid."""
+    grid; with ``among`` (boolean, F) only the pairs with at least one of those faces."""
     tri = vertices[faces]
     lo, hi = tri.min(1), tri.max(1)
     if cell is None:
@@ -70,8 +70,13 @@ def candidate_face_pairs(vertices: np.ndarray, faces: np.ndarray,
     for s in _unique(size[size > 1]):
         cells = start[size == s]
         members = face[cells[:, None] + np.arange(s)]  # (C, s)
+        if among is not None:
+            members = members[among[members].any(1)]
         iu, ju = np.triu_indices(s, 1)
-        pairs.append(np.stack([members[:, iu].ravel(), members[:, ju].ravel()], 1))
+        pair = np.stack([members[:, iu].ravel(), members[:, ju].ravel()], 1)
+        if among is not None:
+            pair = pair[among[pair].any(1)]
+        pairs.append(pair)
     if not pairs:
         return np.zeros((0, 2), np.int64)
     pairs = np.concatenate(pairs)
@@ -83,10 +88,17 @@ def candidate_face_pairs(vertices: np.ndarray, faces: np.ndarray,
     return pairs[overlap]
 
 
-def intersecting_pairs(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
+def intersecting_pairs(vertices: np.ndarray, faces: np.ndarray,
+                       among: np.ndarray | None = None) -> np.ndarray:
     """The pairs (P, 2) of faces of the mesh that cross each other (faces sharing an edge are
-    never counted; faces sharing a vertex only when they cross away from it)."""
-    pairs = candidate_face_pairs(vertices, faces)
+    never counted; faces sharing a vertex only when they cross away from it); with ``among``
+    (boolean, F) only the pairs with at least one of those faces."""
+    return crossing_pairs(vertices, faces, candidate_face_pairs(vertices, faces, among=among))
+
+
+def crossing_pairs(vertices: np.ndarray, faces: np.ndarray, pairs: np.ndarray) -> np.ndarray:
+    """Those of the face ``pairs`` (P, 2) of the mesh that cross each other (the exact test of
+    :func:`intersecting_pairs`)."""
     if not len(pairs):
         return pairs
     fa, fb = faces[pairs[:, 0]], faces[pairs[:, 1]]
@@ -125,5 +137,5 @@ def count_self_intersections(vertices: np.ndarray, faces: np.ndarray) -> int:
     return int(len(intersecting_pairs(vertices, faces)))
 
 
-__all__ = ["candidate_face_pairs", "count_self_intersections", "intersecting_pairs",
-           "segments_cross_triangles"]
+__all__ = ["candidate_face_pairs", "count_self_intersections", "crossing_pairs",
+           "intersecting_pairs", "segments_cross_triangles"]

@@ -756,6 +756,7 @@ class RayParity:
     def __init__(self, vertices: np.ndarray, faces: np.ndarray):
         self.lo, self.hi = vertices.min(0), vertices.max(0)
         self.tri = tri = vertices[faces]
+        self.zmax = tri[:, :, 2].max(1) if len(faces) else np.zeros(0)
         self.n_faces = len(faces)
         if not len(faces):
             return
@@ -791,6 +792,9 @@ class RayParity:
         pi = np.repeat(np.arange(len(x)), n)
         ff = self.cell_faces[np.repeat(s0, n) + np.arange(n.sum()) - np.repeat(np.cumsum(n) - n,
                                                                               n)]
+        # a face wholly below a point cannot cross the ray from it up
+        up = self.zmax[ff] > x[pi, 2]
+        ff, pi = ff[up], pi[up]
         tri = self.tri[ff]
         a, b, c = tri[:, 0], tri[:, 1], tri[:, 2]
         x = x[pi]
