@@ -600,6 +600,18 @@ def test_frame_query_after_a_refresh_matches_the_full_query(body, model):
     mask = rng.uniform(size=len(x)) < 0.8
     for a, b in zip(query(y, mask=mask), model.binding.split(model.tissue, pose, y, mask=mask)):
         np.testing.assert_allclose(a, b, rtol=1e-12, atol=0.0)
+    # a partial refresh re-anchors only the points beyond the reach, and still gives the full
+    # query, there and at points moved again from either anchor
+    far = length > query.reach
+    anchor = query.anchor.copy()
+    yfull = model.binding.split(model.tissue, pose, y)
+    for a, b in zip(query.refresh(y, partial=True), yfull):
+        np.testing.assert_allclose(a, b, rtol=1e-12, atol=0.0)
+    assert np.array_equal(query.anchor[far], y[far])
+    assert np.array_equal(query.anchor[~far], anchor[~far])
+    z = query.anchor + step[::-1] * (0.9 * query.reach)
+    for a, b in zip(query(z), model.binding.split(model.tissue, pose, z)):
+        np.testing.assert_allclose(a, b, rtol=1e-12, atol=0.0)
 
 
 def test_coverage_moves_the_skin_out_over_tissue_through_it(body, model):

@@ -696,8 +696,10 @@ class SkinModel:
             p = self._targets(x, q, h, cover if it else None)
             rhs = (eps2 * self.mass)[:, None] * p
             x = lu.solve(rhs[o])[io]
-            # the first solve moves the skin furthest; the later queries are local to it
-            q = query.refresh(x) if query.active is None else query(x)
+            # only the vertices that moved further than the query's reach since they were last
+            # queried in full are queried in full again (after the first solve, most of them
+            # far from the bind pose; few near it)
+            q = query.refresh(x, partial=True)
         return self._constrain(x, query, h, q)
 
     def continuation_steps(self, rotations: np.ndarray) -> int:
@@ -727,7 +729,7 @@ class SkinModel:
         pose = self.tissue.pose(muscles, rot, trans)
         query = FrameQuery(self.binding, self.tissue, pose)
         x0 = self._lbs(rot, trans)
-        q = query(x0)
+        q = query.refresh(x0)
         e0 = self.energy(x0, np.minimum(q[0], q[2]), h, eps1, eps2)[0]
         steps = self.continuation_steps(rot) if continuation and values is not None else 1
         iterations = 0

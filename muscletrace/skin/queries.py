@@ -621,16 +621,14 @@ class Binding:
         """Distance and unit gradient to the nearest own and the nearest foreign primitive of
         each point: ``(d_own, g_own, d_foreign, g_foreign)``; distance ``inf`` where a point has
         no primitive of that sort. With a boolean ``mask`` (V,) only those points are queried
-        (the others get ``inf``). With ``keep`` (m; not with ``mask``) it also returns the
-        binding of the pairs whose distance is within ``keep`` of the nearest of their sort
+        (the others get ``inf``). With ``keep`` (m) it also returns the binding of the pairs
+        (of the points queried) whose distance is within ``keep`` of the nearest of their sort
         (own or foreign) at these points."""
         out = {True: (np.full(self.n_vertices, np.inf), np.zeros((self.n_vertices, 3))),
                False: (np.full(self.n_vertices, np.inf), np.zeros((self.n_vertices, 3)))}
         fns = {KIND_BONE: model.bone_pairs, KIND_TUBE: model.tube_pairs,
                KIND_SHEET: model.sheet_pairs, KIND_FAN: model.fan_pairs}
-        if keep is not None and mask is not None:
-            raise ValueError("keep needs every point queried (no mask)")
-        distances = []
+        queried = []
         for kind, is_own, v, p, start, gid, gv in self.groups:
             dmin, grad = out[is_own]
             if mask is not None:
@@ -645,7 +643,7 @@ class Binding:
                 gid = np.repeat(np.arange(len(sel)), counts)
             d, g = fns[kind](pose, points[v], p)
             if keep is not None:
-                distances.append(d)
+                queried.append((kind, is_own, v, p, d))
             dk, first = first_min(d, start, gid)
             better = dk < dmin[gv]
             dmin[gv[better]] = dk[better]
@@ -654,10 +652,27 @@ class Binding:
         if keep is None:
             return q
         groups = []
-        for (kind, is_own, v, p, *_), d in zip(self.groups, distances):
+        for kind, is_own, v, p, d in queried:
             near = d <= out[is_own][0][v] + keep
             groups.append((kind, is_own, v[near], p[near]))
         return q, Binding._from_groups(self.n_vertices, groups)
+
+    def replaced(self, other: Binding, vertices: np.ndarray) -> Binding:
+        """This binding with the pairs of the ``vertices`` (boolean, V) replaced by those of
+        ``other`` (which should hold pairs of those vertices only)."""
+        merged = {}
+        for src, keep in ((self, ~vertices), (other, vertices)):
+            for kind, is_own, v, p, *_ in src.groups:
+                sel = keep[v]
+                merged.setdefault((kind, not is_own), []).append((v[sel], p[sel]))
+        groups = []
+        for (kind, foreign), parts in sorted(merged.items()):
+            v = np.concatenate([a for a, _ in parts])
+            p = np.concatenate([b for _, b in parts])
+            if len(v):
+                order = np.argsort(v, kind="stable")
+                groups.append((kind, not foreign, v[order], p[order]))
+        return Binding._from_groups(self.n_vertices, groups)
 
     def nearest(self, model: TissueModel, pose: TissuePose,
                 points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -694,11 +709,26 @@ class FrameQuery:
         self.anchor: np.ndarray | None = None
         self.reach = self.MARGIN / (2.0 * self.LIPSCHITZ)
 
-    def refresh(self, points: np.ndarray):
-        """The full query at ``points``, which become the anchor of the cheaper ones."""
-        q, self.active = self.binding.split(self.model, self.pose, points, keep=self.MARGIN)
-        self.anchor = points.copy()
-        return q
+    def refresh(self, points: np.ndarray, partial: bool = False):
+        """The full query at ``points``, which become the anchor of the cheaper ones. With
+        ``partial`` (after an earlier refresh) only the points further than :attr:`reach` from
+        the anchor are queried in full and re-anchored; the others keep their anchor and its
+        pairs, and give the same distances."""
+        if not partial or self.active is None:
+            q, self.active = self.binding.split(self.model, self.pose, points, keep=self.MARGIN)
+            self.anchor = points.copy()
+            return q
+        moved = np.einsum("ij,ij->i", points - self.anchor, points - self.anchor)
+        far = moved > self.reach**2
+        if not far.any():
+            return self.active.split(self.model, self.pose, points)
+        full, fresh = self.binding.split(self.model, self.pose, points, mask=far,
+                                         keep=self.MARGIN)
+        near = self.active.split(self.model, self.pose, points, mask=~far)
+        self.active = self.active.replaced(fresh, far)
+        self.anchor = np.where(far[:, None], points, self.anchor)
+        return tuple(np.where(far[:, None], b, a) if a.ndim == 2 else np.where(far, b, a)
+                     for a, b in zip(near, full))
 
     def __call__(self, points: np.ndarray, mask: np.ndarray | None = None):
         """``(d_own, g_own, d_foreign, g_foreign)`` at ``points`` (only where ``mask``)."""
