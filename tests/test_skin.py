@@ -612,6 +612,11 @@ def test_frame_query_after_a_refresh_matches_the_full_query(body, model):
     z = query.anchor + step[::-1] * (0.9 * query.reach)
     for a, b in zip(query(z), model.binding.split(model.tissue, pose, z)):
         np.testing.assert_allclose(a, b, rtol=1e-12, atol=0.0)
+    # two points moved far: most kinds of pair then have none of theirs to query in full
+    z = query.anchor.copy()
+    z[[0, len(z) // 2]] += 3 * query.reach
+    for a, b in zip(query.refresh(z, partial=True), model.binding.split(model.tissue, pose, z)):
+        np.testing.assert_allclose(a, b, rtol=1e-12, atol=0.0)
 
 
 def test_coverage_moves_the_skin_out_over_tissue_through_it(body, model):

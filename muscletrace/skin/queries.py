@@ -654,7 +654,8 @@ class Binding:
         groups = []
         for kind, is_own, v, p, d in queried:
             near = d <= out[is_own][0][v] + keep
-            groups.append((kind, is_own, v[near], p[near]))
+            if near.any():
+                groups.append((kind, is_own, v[near], p[near]))
         return q, Binding._from_groups(self.n_vertices, groups)
 
     def replaced(self, other: Binding, vertices: np.ndarray) -> Binding:
