@@ -44,13 +44,14 @@ def main() -> None:
                 s.thickness)  # factorise
     t3 = time.perf_counter()
     frames = np.linspace(motion.frames[0], motion.frames[-1], args.frames).round().astype(int)
-    geom, skin, check, cont, exposed = [], [], [], [], []
+    geom, skin, check, cont, exposed, stages = [], [], [], [], [], []
     for f in frames:
         a = time.perf_counter()
         frame = evaluate(motion, int(f), body=body)
         b = time.perf_counter()
         result = model.solve(frame, s.curvature_weight, s.distance_weight, s.thickness)
         c = time.perf_counter()
+        stages.append(result.timings)
         frame_stats(model, result, frame)
         d = time.perf_counter()
         exposed.append((int(f), exposed_tissue(result.mesh, frame.muscles)))
@@ -69,6 +70,10 @@ def main() -> None:
           f"{len(model.rest.vertices)} vertices, {len(model.binding.vertex)} bound pairs): "
           f"{t2 - t1:.2f} s (cached on disk after the first run); factorisation {t3 - t2:.2f} s")
     print(f"one frame's skin:            median {med(skin) * ms:8.1f} ms  (target <= 40 ms)")
+    print("  of which (median): " + ", ".join(
+        f"{k} {med([t[k] for t in stages]) * ms:.1f} ms" for k in stages[0])
+        + "  (start: tissue pose, starting guess and its query; film: closest points, solves "
+        "and tissue constraints; contact: the self-contact pass)")
     print(f"bones + muscles of a frame:  median {med(geom) * ms:8.1f} ms")
     print(f"all geometry of a frame:     median {med(np.add(geom, skin)) * ms:8.1f} ms  "
           f"(target <= 60 ms)")

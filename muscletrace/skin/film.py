@@ -70,6 +70,7 @@ overlapping tissues is the weak point.
 from __future__ import annotations
 
 import logging
+import time
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -291,6 +292,9 @@ class FilmResult:
     initial_energy: float
     iterations: int
     stats: dict = field(default_factory=dict)
+    #: seconds spent per stage: ``start`` (tissue pose, starting guess and its query), ``film``
+    #: (closest points, solves and the tissue constraints), ``contact`` (the self-contact pass)
+    timings: dict = field(default_factory=dict)
 
     @property
     def mesh(self) -> Mesh:
@@ -723,6 +727,7 @@ class SkinModel:
         pose is far enough from the bind pose to be reached by continuation."""
         if values is None:
             values = getattr(frame, "channel_values", None)
+        t0 = time.perf_counter()
         h = self.thickness(thickness)
         rot, trans = frame.node_rotations, frame.node_translations
         muscles = self._muscle_vertices(frame)
@@ -731,6 +736,7 @@ class SkinModel:
         x0 = self._lbs(rot, trans)
         q = query.refresh(x0)
         e0 = self.energy(x0, np.minimum(q[0], q[2]), h, eps1, eps2)[0]
+        t1 = time.perf_counter()
         steps = self.continuation_steps(rot) if continuation and values is not None else 1
         iterations = 0
         x = x0
@@ -739,11 +745,14 @@ class SkinModel:
             iterations += (steps - 1) * ITERATIONS
             q = None
         x, q = self._iterate(x, query, h, eps1, eps2, ITERATIONS, q, cover=muscles)
+        t2 = time.perf_counter()
         x, q, contact_rounds = self._untangle(x, query, h, q)
         d = np.minimum(q[0], q[2])
         iterations += ITERATIONS
         e, ec, ed = self.energy(x, d, h, eps1, eps2)
-        return FilmResult(x, self.faces, d, e, ec, ed, e0, iterations)
+        t3 = time.perf_counter()
+        return FilmResult(x, self.faces, d, e, ec, ed, e0, iterations,
+                          timings={"start": t1 - t0, "film": t2 - t1, "contact": t3 - t2})
 
     def _continue(self, frame, target: np.ndarray, steps: int, h, eps1, eps2) -> np.ndarray:
         """Reach the frame's pose from the bind pose in ``steps`` steps: interpolate the channel
