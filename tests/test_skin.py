@@ -425,6 +425,20 @@ def test_energy_lower_than_the_starting_guess(body):
         assert st["energy"] < st["initial_energy"]
 
 
+def test_film_reports_where_its_time_went(body, model):
+    """The stages timed in FilmResult.timings are the whole solve: each is positive and they
+    add up to the time the solve took (to the bookkeeping around them)."""
+    import time
+
+    frame = body.frame(_pose(body, elbow_r__flexion=70))
+    t = time.perf_counter()
+    r = model.solve(frame)
+    total = time.perf_counter() - t
+    assert list(r.timings) == ["start", "film", "contact"]
+    assert all(v > 0 for v in r.timings.values())
+    assert sum(r.timings.values()) == pytest.approx(total, rel=0.02, abs=0.005)
+
+
 def test_weights_steer_the_film(body, model):
     """Raising distance_weight brings the skin nearer its target offset surface; raising
     curvature_weight makes it smoother (lower curvature energy)."""

@@ -15,6 +15,13 @@ is far too slow, so the tissue is described by a few kinds of *primitives* and e
     the common belly of a multi-headed muscle. Each ring is fitted per frame by an ellipse (centre
     and axes from the ring's covariance, exact for the elliptic rings the muscles are built from);
     the distance is the distance to the segment minus the section radius towards the point.
+    Measured against the muscle meshes (default resolution, nunchaku frame 80 and knee_kick
+    frame 11, skin vertices within 1 cm of a muscle) it is about 1 mm off on average, but 2.5-8
+    mm at the 99th percentile and 10-17 mm at worst, on the side that puts the skin inside the
+    muscle (triceps, gastrocnemius, soleus, hamstrings, rectus abdominis): part of the
+    penetration the frames report. On the flat rectus abdominis (sections about 4.5:1) the
+    radial distance overstates the normal one by up to 5 mm; exact point-ellipse distances did
+    not reduce the error on the other muscles (tried, not kept).
 ``sheet``
     A point of a fan muscle's mid-sheet (the midpoint of two opposite ring vertices), with the
     sheet's normal there, its half thickness and the radius of the patch of sheet it stands for:
