@@ -548,7 +548,7 @@ def test_no_penetration_at_140_degree_elbow(elbow_140):
 
 
 @pytest.mark.xfail(strict=True, reason="measured at the coarse resolution: 140° elbow flexion "
-                   "leaves 47 self-intersecting face pairs in the elbow crease after the "
+                   "leaves 56 self-intersecting face pairs in the elbow crease after the "
                    "self-contact pass; the crease needs contact that converges where the "
                    "tissue leaves no room")
 def test_no_self_intersection_at_140_degree_elbow(elbow_140):
@@ -556,8 +556,8 @@ def test_no_self_intersection_at_140_degree_elbow(elbow_140):
 
 
 @pytest.mark.xfail(strict=True, reason="measured at the coarse resolution: 150° knee flexion "
-                   "leaves 332 self-intersecting face pairs where the calf folds onto the "
-                   "hamstrings and 2.2 mm penetration where those muscles overlap by up to 17 mm")
+                   "leaves 321 self-intersecting face pairs where the calf folds onto the "
+                   "hamstrings and 2.1 mm penetration where those muscles overlap by up to 17 mm")
 def test_no_penetration_or_self_intersection_at_150_degree_knee(body):
     _, _, st = _skin(body, _pose(body, **KNEE_150))
     assert st["max_penetration"] <= 0.001 and st["self_intersections"] == 0
@@ -588,6 +588,43 @@ def test_crossing_tracker_finds_what_a_new_broad_phase_finds(body, model):
         found = _pair_set(tracker.update(x, moved))
         assert _pair_set(model.contact.crossing(x)) <= found
         assert found <= _pair_set(intersecting_pairs(x, model.faces)) and found
+
+
+def test_tube_distances_see_the_whole_muscle(body, model):
+    """A vertex bound to a tube muscle is bound to all of its segments, so in any pose its
+    bound distance is that to the muscle's nearest segment: against the muscle meshes, for skin
+    vertices within 1 cm of them at 150° knee flexion, 140° elbow flexion and the arm raised
+    150°, the bound distance of every tube muscle is at most 3.5 mm further out than the mesh
+    (measured 2.6 mm; bound to the segments near them in the binding poses only, the
+    semitendinosus was 24.6 mm further, the biceps 16.8 mm), and 8 mm for the flat rectus
+    abdominis, whose sections' radial distance overstates the normal one (measured 7.3 mm)."""
+    from muscletrace.skin.queries import KIND_TUBE, RayParity, unsigned_distance
+
+    tm, b = model.tissue, model.binding
+    tube = np.flatnonzero(b.kind == KIND_TUBE)
+    muscle = tm.segment_muscle[b.prim[tube]]
+    per_muscle = np.bincount(tm.segment_muscle, minlength=len(tm.muscle_names))
+    _, count = np.unique(b.vertex[tube] * len(tm.muscle_names) + muscle, return_counts=True)
+    pairs = np.unique(b.vertex[tube] * len(tm.muscle_names) + muscle)
+    assert np.array_equal(count, per_muscle[pairs % len(tm.muscle_names)])
+    for dofs in (KNEE_150, ELBOW_140, {"shoulder_r__flexion": 150, "elbow_r__flexion": 60}):
+        frame = body.frame(_pose(body, **dofs))
+        x = model.solve(frame).vertices
+        pose = tm.pose(model._muscle_vertices(frame), frame.node_rotations,
+                       frame.node_translations)
+        d, _ = tm.pairs(pose, x[b.vertex[tube]], b.kind[tube], b.prim[tube])
+        for mi in np.unique(muscle):
+            name = tm.muscle_names[mi]
+            sel = muscle == mi
+            bound = np.full(len(x), np.inf)
+            np.minimum.at(bound, b.vertex[tube][sel], d[sel])
+            v = np.unique(b.vertex[tube][sel])
+            mesh = frame.muscles[name]
+            exact = unsigned_distance(x[v], [(mesh.vertices, mesh.faces)], limit=0.1, k=8)
+            exact = np.where(RayParity(mesh.vertices, mesh.faces).inside(x[v]), -exact, exact)
+            near = np.abs(exact) < 0.01
+            limit = 0.008 if name.startswith("rectus_abdominis") else 0.0035
+            assert (bound[v] - exact)[near].max(initial=0.0) <= limit, (dofs, name)
 
 
 def test_frame_query_after_a_refresh_matches_the_full_query(body, model):
@@ -747,12 +784,12 @@ def test_export_user_errors(tmp_path):
 
 @pytest.mark.slow
 @pytest.mark.xfail(strict=True, reason="measured at the coarse resolution (every third frame): "
-                   "elbow_bend has 5-52 crossing face pairs and up to 0.5 mm penetration (the "
-                   "coarse thumb, and the elbow crease from about 110° on), example_wave 0-84 "
-                   "pairs and up to 0.8 mm (the raised arm), knee_kick 161-509 pairs and "
-                   "1.6-9.4 mm (the guard's elbows, the chambered knee), nunchaku 43-198 pairs "
-                   "and 1.6-7.1 mm (the guard, the arm across the chest); over every frame "
-                   "elbow_bend reaches 1.2 mm (frame 30)")
+                   "elbow_bend has 5-61 crossing face pairs and up to 0.5 mm penetration (the "
+                   "coarse thumb, and the elbow crease from about 110° on), example_wave 0-82 "
+                   "pairs and up to 0.8 mm (the raised arm), knee_kick 179-490 pairs and "
+                   "1.0-8.8 mm (the guard's elbows, the chambered knee), nunchaku 43-213 pairs "
+                   "and 1.3-9.1 mm (the guard, the arm across the chest); over every frame "
+                   "elbow_bend reaches 1.06 mm (frame 29)")
 @pytest.mark.parametrize("path", ALL_MOTIONS, ids=ALL_IDS)
 def test_every_bundled_frame_clean(body, path):
     from muscletrace.frame import evaluate
@@ -769,7 +806,7 @@ def test_every_bundled_frame_clean(body, path):
 @pytest.mark.parametrize("path", [
     pytest.param(ELBOW, marks=pytest.mark.xfail(
         strict=True, reason="measured at the coarse resolution: one vertex of the crease is "
-        "1.18 mm inside the forearm flexors at frame 30 (the other frames: 0.6 mm at most)")),
+        "1.06 mm inside the tissue at frame 29 (the other frames: 0.7 mm at most)")),
     WAVE], ids=["elbow_bend", "example_wave"])
 def test_no_penetration_in_any_frame(body, path):
     """The skin of every frame stays out of the tissue (coarse: example_wave 0.78 mm deep at

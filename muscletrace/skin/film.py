@@ -360,8 +360,9 @@ class SkinModel:
             self.weights, self.weight_nodes = data["weights"], data["weight_nodes"]
             self.binding = Binding.from_pairs(n, data["b_vertex"], data["b_kind"],
                                               data["b_prim"], data["b_own"])
-        # per frame the fans are measured as whole meshes (their sheet points bound them)
-        self.binding = self.tissue.exact_fans(self.binding)
+        # per frame the fans are measured as whole meshes (their sheet points bound them), and
+        # a vertex against every segment of each tube muscle it is bound to
+        self.binding = self.tissue.whole_muscles(self.tissue.exact_fans(self.binding))
         # rest distance of every vertex: its thickness at the reference thickness
         pose = self.tissue.pose(self._muscle_vertices(bind), self.bind_rotations,
                                 self.bind_translations)

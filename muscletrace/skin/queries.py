@@ -15,13 +15,12 @@ is far too slow, so the tissue is described by a few kinds of *primitives* and e
     the common belly of a multi-headed muscle. Each ring is fitted per frame by an ellipse (centre
     and axes from the ring's covariance, exact for the elliptic rings the muscles are built from);
     the distance is the distance to the segment minus the section radius towards the point.
-    Measured against the muscle meshes (default resolution, nunchaku frame 80 and knee_kick
-    frame 11, skin vertices within 1 cm of a muscle) it is about 1 mm off on average, but 2.5-8
-    mm at the 99th percentile and 10-17 mm at worst, on the side that puts the skin inside the
-    muscle (triceps, gastrocnemius, soleus, hamstrings, rectus abdominis): part of the
-    penetration the frames report. On the flat rectus abdominis (sections about 4.5:1) the
-    radial distance overstates the normal one by up to 5 mm; exact point-ellipse distances did
-    not reduce the error on the other muscles (tried, not kept).
+    A vertex is measured against every segment of each tube muscle it is bound to
+    (:meth:`TissueModel.whole_muscles`). Against the muscle meshes, for skin within 1 cm of
+    them, the distance is then at most 2.6 mm too far out (coarse; 150° knee, 140° elbow, the
+    arm raised 150°), but 7.3 mm on the flat rectus abdominis, whose sections (about 4.5:1) make
+    the radial distance overstate the normal one; exact point-ellipse distances did not help
+    the other muscles (tried, not kept).
 ``sheet``
     A point of a fan muscle's mid-sheet (the midpoint of two opposite ring vertices), with the
     sheet's normal there, its half thickness and the radius of the patch of sheet it stands for:
@@ -425,6 +424,38 @@ class TissueModel:
         kind = np.where(sheet, KIND_FAN, binding.kind)
         prim = np.where(sheet, self.sheet_fan[np.where(sheet, binding.prim, 0)], binding.prim)
         return Binding(binding.n_vertices, binding.vertex, kind, prim, binding.own)
+
+    def whole_muscles(self, binding: Binding) -> Binding:
+        """``binding`` with each vertex bound to every tube segment of each muscle it has a tube
+        pair with (own where any of those pairs was own). Which segment of a muscle is nearest
+        a vertex changes with the pose more than the binding poses show: the rings slide along
+        the bone as the belly shortens, and of a multi-headed muscle another head, or the common
+        belly, comes nearest. Bound to the segments near it in the binding poses only, a vertex
+        was measured against a farther one: at the default resolution the gastrocnemius at
+        knee_kick frame 11 was up to 18.8 mm nearer the skin than its bound segments said (3.5
+        mm against all of its segments), and the triceps at nunchaku frame 80 up to 34 mm (2.7
+        mm)."""
+        tube = binding.kind == KIND_TUBE
+        if not tube.any():
+            return binding
+        n_muscles = len(self.muscle_names)
+        key = binding.vertex[tube] * n_muscles + self.segment_muscle[binding.prim[tube]]
+        pairs, inverse = np.unique(key, return_inverse=True)
+        own = np.zeros(len(pairs), bool)
+        np.logical_or.at(own, inverse, binding.own[tube])
+        vertex, muscle = pairs // n_muscles, pairs % n_muscles
+        by_muscle = np.argsort(self.segment_muscle, kind="stable")
+        start = np.searchsorted(self.segment_muscle[by_muscle], np.arange(n_muscles + 1))
+        count = np.diff(start)[muscle]
+        first = np.repeat(start[muscle] - np.cumsum(count) + count, count)
+        segments = by_muscle[first + np.arange(count.sum())]
+        rest = ~tube
+        return Binding(binding.n_vertices,
+                       np.concatenate([binding.vertex[rest], np.repeat(vertex, count)]),
+                       np.concatenate([binding.kind[rest],
+                                       np.full(count.sum(), KIND_TUBE, binding.kind.dtype)]),
+                       np.concatenate([binding.prim[rest], segments]),
+                       np.concatenate([binding.own[rest], np.repeat(own, count)]))
 
     # -- per frame --------------------------------------------------------------------------
     def pose(self, muscle_vertices: np.ndarray, rotations: np.ndarray,
