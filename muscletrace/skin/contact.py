@@ -199,10 +199,10 @@ class CrossingTracker:
         sub = np.unique(c.vertex_faces[verts].indices)
         # a pair of faces none of whose corners moved crosses as before: test only the others
         stirred = moved[c.faces].any(1)
-        kept = self.pairs[~stirred[self.pairs].any(1)] if len(self.pairs) else self.pairs
+        kept = self.pairs[~stirred[self.pairs].any(1)]
+        # (both sorted within a pair: sub is increasing and the pairs found have i < j)
         new = sub[intersecting_pairs(x, c.faces[sub], among=stirred[sub])]
-        both = np.concatenate([kept, np.sort(new, axis=1)]) if len(kept) else new
-        self.pairs = np.unique(both, axis=0) if len(both) else both.reshape(0, 2)
+        self.pairs = np.unique(np.concatenate([kept, new]), axis=0)
         return self.pairs
 
 

@@ -81,7 +81,7 @@ from scipy.spatial import cKDTree
 from ..mesh import Mesh, cross3, is_closed_oriented, vertex_adjacency, vertex_normals
 from .contact import CrossingTracker, SelfContact
 from .queries import (KIND_BONE, KIND_SHEET, KIND_TUBE, Binding, FrameQuery, RayParity,
-                      TissueModel, candidate_pairs)
+                      TissueModel, candidate_pairs, merge_queries)
 from .rest import RestSkin, relief_weight, resolution, rest_skin
 
 log = logging.getLogger(__name__)
@@ -167,7 +167,8 @@ BINDING_POSES = (
 )
 
 #: a primitive is bound to a vertex when it comes within this distance (m, by primitive kind) of
-#: the vertex's nearest primitive in some binding pose: muscle tubes 8 mm; bone nodes 3 cm; a
+#: the vertex's nearest primitive in some binding pose: muscle tubes 8 mm (which decides the
+#: muscles: the vertex is then measured against all of each one's segments); bone nodes 3 cm; a
 #: fan's sheet points 3.5 cm, since a thick fan (gluteus, pectoralis) slides and thickens under
 #: the skin (with k), so the sheet point nearest a vertex changes with the pose
 BIND_MARGIN = {KIND_BONE: 0.03, KIND_TUBE: 0.008, KIND_SHEET: 0.035}
@@ -657,9 +658,7 @@ class SkinModel:
     @staticmethod
     def _requery(query: FrameQuery, x: np.ndarray, q, moved: np.ndarray):
         """The query ``q`` with the ``moved`` vertices queried again at x."""
-        new = query(x, mask=moved)
-        return tuple(np.where(moved[:, None], n, o) if o.ndim == 2 else np.where(moved, n, o)
-                     for n, o in zip(new, q))
+        return merge_queries(q, query(x, mask=moved), moved)
 
     def _untangle(self, x: np.ndarray, query: FrameQuery, h: np.ndarray, q):
         """Self-contact rounds (:mod:`.contact`): push crossing sheets of the skin apart, then

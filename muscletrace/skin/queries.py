@@ -757,8 +757,7 @@ class FrameQuery:
             q, self.active = self.binding.split(self.model, self.pose, points, keep=self.MARGIN)
             self.anchor = points.copy()
             return q
-        moved = np.einsum("ij,ij->i", points - self.anchor, points - self.anchor)
-        far = moved > self.reach**2
+        far = self._far(points)
         if not far.any():
             return self.active.split(self.model, self.pose, points)
         full, fresh = self.binding.split(self.model, self.pose, points, mask=far,
@@ -766,23 +765,31 @@ class FrameQuery:
         near = self.active.split(self.model, self.pose, points, mask=~far)
         self.active = self.active.replaced(fresh, far)
         self.anchor = np.where(far[:, None], points, self.anchor)
-        return tuple(np.where(far[:, None], b, a) if a.ndim == 2 else np.where(far, b, a)
-                     for a, b in zip(near, full))
+        return merge_queries(near, full, far)
 
     def __call__(self, points: np.ndarray, mask: np.ndarray | None = None):
         """``(d_own, g_own, d_foreign, g_foreign)`` at ``points`` (only where ``mask``)."""
         if self.active is None:
             return self.binding.split(self.model, self.pose, points, mask=mask)
-        moved = np.einsum("ij,ij->i", points - self.anchor, points - self.anchor)
-        far = moved > self.reach**2
+        far = self._far(points)
         near = ~far if mask is None else mask & ~far
         far = far if mask is None else mask & far
         q = self.active.split(self.model, self.pose, points, mask=near)
         if not far.any():
             return q
-        full = self.binding.split(self.model, self.pose, points, mask=far)
-        return tuple(np.where(far[:, None], b, a) if a.ndim == 2 else np.where(far, b, a)
-                     for a, b in zip(q, full))
+        return merge_queries(q, self.binding.split(self.model, self.pose, points, mask=far), far)
+
+    def _far(self, points: np.ndarray) -> np.ndarray:
+        """Which points lie further than :attr:`reach` from their anchor (boolean, V)."""
+        moved = points - self.anchor
+        return np.einsum("ij,ij->i", moved, moved) > self.reach**2
+
+
+def merge_queries(base, other, where: np.ndarray):
+    """The query tuple ``base`` (arrays (V,) and (V, 3)) with the values of ``other`` where
+    ``where`` (boolean, V)."""
+    return tuple(np.where(where[:, None], b, a) if a.ndim == 2 else np.where(where, b, a)
+                 for a, b in zip(base, other))
 
 
 def candidate_pairs(model: TissueModel, pose: TissuePose, points: np.ndarray,
@@ -902,4 +909,4 @@ def inside_depth(points: np.ndarray, meshes: list[tuple[np.ndarray, np.ndarray]]
 
 __all__ = ["Binding", "FrameQuery", "GridSDF", "RayParity", "TissueModel", "TissuePose",
            "candidate_pairs", "closest_on_triangles", "first_min", "inside_depth", "inside_grid",
-           "inside_points", "unsigned_distance"]
+           "inside_points", "merge_queries", "unsigned_distance"]
