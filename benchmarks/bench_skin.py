@@ -73,7 +73,8 @@ def main() -> None:
     print("  of which (median): " + ", ".join(
         f"{k} {med([t[k] for t in stages]) * ms:.1f} ms" for k in stages[0])
         + "  (start: tissue pose, starting guess and its query; film: closest points, solves "
-        "and tissue constraints; contact: the self-contact pass)")
+        "and tissue constraints; contact: the self-contact pass; clearance: the check against the "
+        "exact tissue meshes)")
     print(f"bones + muscles of a frame:  median {med(geom) * ms:8.1f} ms")
     print(f"all geometry of a frame:     median {med(np.add(geom, skin)) * ms:8.1f} ms  "
           f"(target <= 60 ms)")

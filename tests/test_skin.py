@@ -434,7 +434,7 @@ def test_film_reports_where_its_time_went(body, model):
     t = time.perf_counter()
     r = model.solve(frame)
     total = time.perf_counter() - t
-    assert list(r.timings) == ["start", "film", "contact"]
+    assert list(r.timings) == ["start", "film", "contact", "clearance"]
     assert all(v > 0 for v in r.timings.values())
     assert sum(r.timings.values()) == pytest.approx(total, rel=0.02, abs=0.005)
 
@@ -542,8 +542,9 @@ def elbow_140(body):
 
 
 def test_no_penetration_at_140_degree_elbow(elbow_140):
-    """The skin in the crease of a 140° elbow stays out of the tissue (coarse: 0.53 mm deep at
-    most; 1.3 mm before crossing sheets could come as near their tissue as pressed ones)."""
+    """The skin in the crease of a 140° elbow stays out of the tissue (coarse: 0 mm; 0.53 mm
+    before the last check against the exact meshes, 1.3 mm before crossing sheets could come
+    as near their tissue as pressed ones)."""
     assert elbow_140["max_penetration"] <= 0.001
 
 
@@ -555,12 +556,24 @@ def test_no_self_intersection_at_140_degree_elbow(elbow_140):
     assert elbow_140["self_intersections"] == 0
 
 
+@pytest.fixture(scope="module")
+def knee_150(body):
+    """The skin's stats at 150° knee flexion (coarse)."""
+    return _skin(body, _pose(body, **KNEE_150))[2]
+
+
+def test_no_penetration_at_150_degree_knee(knee_150):
+    """Where the calf folds onto the hamstrings and those muscles overlap by up to 17 mm, the
+    skin still stays out of every muscle and bone mesh (coarse: 0 mm after the last check
+    against the exact meshes; 2.1 mm before it)."""
+    assert knee_150["max_penetration"] <= 0.001
+
+
 @pytest.mark.xfail(strict=True, reason="measured at the coarse resolution: 150° knee flexion "
-                   "leaves 321 self-intersecting face pairs where the calf folds onto the "
-                   "hamstrings and 2.1 mm penetration where those muscles overlap by up to 17 mm")
-def test_no_penetration_or_self_intersection_at_150_degree_knee(body):
-    _, _, st = _skin(body, _pose(body, **KNEE_150))
-    assert st["max_penetration"] <= 0.001 and st["self_intersections"] == 0
+                   "leaves 330 self-intersecting face pairs where the calf folds onto the "
+                   "hamstrings (the two limbs' skins interpenetrate as volumes, up to 12 mm)")
+def test_no_self_intersection_at_150_degree_knee(knee_150):
+    assert knee_150["self_intersections"] == 0
 
 
 def _pair_set(pairs) -> set:
@@ -784,12 +797,10 @@ def test_export_user_errors(tmp_path):
 
 @pytest.mark.slow
 @pytest.mark.xfail(strict=True, reason="measured at the coarse resolution (every third frame): "
-                   "elbow_bend has 5-61 crossing face pairs and up to 0.5 mm penetration (the "
-                   "coarse thumb, and the elbow crease from about 110° on), example_wave 0-82 "
-                   "pairs and up to 0.8 mm (the raised arm), knee_kick 179-490 pairs and "
-                   "1.0-8.8 mm (the guard's elbows, the chambered knee), nunchaku 43-213 pairs "
-                   "and 1.3-9.1 mm (the guard, the arm across the chest); over every frame "
-                   "elbow_bend reaches 1.06 mm (frame 29)")
+                   "elbow_bend has 5-61 crossing face pairs (the coarse thumb, and the elbow "
+                   "crease from about 110° on), example_wave 0-82 (the raised arm), knee_kick "
+                   "173-517 (the guard's elbows, the chambered knee), nunchaku 43-206 (the "
+                   "guard, the arm across the chest)")
 @pytest.mark.parametrize("path", ALL_MOTIONS, ids=ALL_IDS)
 def test_every_bundled_frame_clean(body, path):
     from muscletrace.frame import evaluate
@@ -803,15 +814,11 @@ def test_every_bundled_frame_clean(body, path):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("path", [
-    pytest.param(ELBOW, marks=pytest.mark.xfail(
-        strict=True, reason="measured at the coarse resolution: one vertex of the crease is "
-        "1.06 mm inside the tissue at frame 29 (the other frames: 0.7 mm at most)")),
-    WAVE], ids=["elbow_bend", "example_wave"])
+@pytest.mark.parametrize("path", ALL_MOTIONS, ids=ALL_IDS)
 def test_no_penetration_in_any_frame(body, path):
-    """The skin of every frame stays out of the tissue (coarse: example_wave 0.78 mm deep at
-    most over its frames, with the raised arm; 1.55 mm at frame 6 before the crossing sheets'
-    slide out of a crease was limited to V-shaped ones)."""
+    """The skin of every frame of every bundled motion stays out of every muscle and bone mesh
+    (coarse, every third frame: 0.56 mm deep at most; before the last check against the exact
+    meshes 241 vertices were more than 1 mm inside, the deepest 8.8 mm)."""
     from muscletrace.frame import evaluate
     from muscletrace.motion import load_motion
 

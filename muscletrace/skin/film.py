@@ -59,12 +59,19 @@ larger floor the constraints pushed them straight back through each other (at th
 resolution this alone took elbow_bend's frame 31 from 433 crossing face pairs to 315, nunchaku's
 frame 1 from 952 to 550).
 
+Then every vertex whose bound distance is below :data:`CLEAR_REACH` is checked against the
+exact muscle and bone meshes (:mod:`.clearance`), and any inside one moves out of them all: the
+tube primitives measure a muscle up to a few millimetres too far out, and where muscle meshes
+overlap by 1-2 cm (calf against hamstrings, biceps against brachioradialis) or a fan folds
+(pectoralis with the arm across the chest) the film's floors kept from one tissue could leave
+the skin inside another (coarse, every third bundled frame: 241 vertices more than 1 mm inside
+and up to 8.8 mm deep before this check, none and 0.18 mm after).
+
 What this does not do (measured, see the tests marked xfail): deep creases (140° elbow, 150°
 knee, the chambered kick) still leave crossing face pairs (the contact pass removes about half
-to two thirds of them), and where the muscle meshes themselves overlap by 1-2 cm (calf against
-hamstrings, biceps against brachioradialis) or a fan folds (pectoralis with the arm across the
-chest) the skin can end up to a few centimetres inside one of them: the contact between
-overlapping tissues is the weak point.
+to two thirds of them): there the skins of two limbs interpenetrate as volumes by up to about a
+centimetre, each held by its own tissue, and moving single vertices out of the other sheet, as
+tried, only folds the coarse triangles into more crossings.
 """
 
 from __future__ import annotations
@@ -79,6 +86,7 @@ from scipy.sparse import linalg as sla
 from scipy.spatial import cKDTree
 
 from ..mesh import Mesh, cross3, is_closed_oriented, vertex_adjacency, vertex_normals
+from .clearance import RigidBones, Tissue, clear_tissue
 from .contact import CrossingTracker, SelfContact
 from .queries import (KIND_BONE, KIND_SHEET, KIND_TUBE, Binding, FrameQuery, RayParity,
                       TissueModel, candidate_pairs, merge_queries)
@@ -130,6 +138,14 @@ COVER_NEAREST = 4
 
 #: rounds of the self-contact pass (crossing sheets pushed apart, then the tissue constraints)
 CONTACT_ROUNDS = 4
+
+#: the vertices whose bound distance to the tissue is below this (m, by kind of mesh) are
+#: checked against the exact meshes last (:mod:`.clearance`). The bones' grids are exact to
+#: within a millimetre, the tubes' distance is a few millimetres too far out (:mod:`.queries`),
+#: and a vertex need not be bound to every muscle it can sink into (coarse, every third bundled
+#: frame: the vertices found inside a bone were at most 0.72 mm from the tissue by the bound
+#: distance, inside a muscle 17.8 mm)
+CLEAR_REACH = {"bone": 0.004, "muscle": 0.025}
 
 #: a twist (the forearm's pronation): the node that holds, the node that turns about the limb's
 #: axis, the node at the segment's far end; the skin's weight is spread along the segment
@@ -294,7 +310,8 @@ class FilmResult:
     iterations: int
     stats: dict = field(default_factory=dict)
     #: seconds spent per stage: ``start`` (tissue pose, starting guess and its query), ``film``
-    #: (closest points, solves and the tissue constraints), ``contact`` (the self-contact pass)
+    #: (closest points, solves and the tissue constraints), ``contact`` (the self-contact pass),
+    #: ``clearance`` (the check against the exact tissue meshes, :mod:`.clearance`)
     timings: dict = field(default_factory=dict)
 
     @property
@@ -386,6 +403,8 @@ class SkinModel:
         self.gap = 0.0005 + float(edge) ** 2 / (8 * 0.03)
         self.closed = is_closed_oriented(self.faces)
         self.contact = SelfContact(v0, self.faces, self.gap, self.adjacency)
+        #: the rigid bones' inside tests for the last check against the exact tissue meshes
+        self.rigid_bones = RigidBones(body)
 
     # -- construction -----------------------------------------------------------------------
     def _muscle_vertices(self, frame) -> np.ndarray:
@@ -747,12 +766,22 @@ class SkinModel:
         x, q = self._iterate(x, query, h, eps1, eps2, ITERATIONS, q, cover=muscles)
         t2 = time.perf_counter()
         x, q, contact_rounds = self._untangle(x, query, h, q)
+        t3 = time.perf_counter()
+        d = np.minimum(q[0], q[2])
+        x, cleared = clear_tissue(x, self.faces, Tissue.of_frame(frame, self.rigid_bones),
+                                  np.flatnonzero(d < CLEAR_REACH["muscle"]),
+                                  {kind: d < reach for kind, reach in CLEAR_REACH.items()})
+        if len(cleared):
+            moved = np.zeros(len(x), bool)
+            moved[cleared] = True
+            q = self._requery(query, x, q, moved)
         d = np.minimum(q[0], q[2])
         iterations += ITERATIONS
         e, ec, ed = self.energy(x, d, h, eps1, eps2)
-        t3 = time.perf_counter()
+        t4 = time.perf_counter()
         return FilmResult(x, self.faces, d, e, ec, ed, e0, iterations,
-                          timings={"start": t1 - t0, "film": t2 - t1, "contact": t3 - t2})
+                          timings={"start": t1 - t0, "film": t2 - t1, "contact": t3 - t2,
+                                   "clearance": t4 - t3})
 
     def _continue(self, frame, target: np.ndarray, steps: int, h, eps1, eps2) -> np.ndarray:
         """Reach the frame's pose from the bind pose in ``steps`` steps: interpolate the channel
