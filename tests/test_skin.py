@@ -549,9 +549,9 @@ def test_no_penetration_at_140_degree_elbow(elbow_140):
 
 
 @pytest.mark.xfail(strict=True, reason="measured at the coarse resolution: 140° elbow flexion "
-                   "leaves 56 self-intersecting face pairs in the elbow crease after the "
-                   "self-contact pass; the crease needs contact that converges where the "
-                   "tissue leaves no room")
+                   "leaves 48 self-intersecting face pairs in the elbow crease after the "
+                   "self-contact pass and the crease's relaxation (56 before the relaxation); "
+                   "the crease needs contact that converges where the tissue leaves no room")
 def test_no_self_intersection_at_140_degree_elbow(elbow_140):
     assert elbow_140["self_intersections"] == 0
 
@@ -570,8 +570,9 @@ def test_no_penetration_at_150_degree_knee(knee_150):
 
 
 @pytest.mark.xfail(strict=True, reason="measured at the coarse resolution: 150° knee flexion "
-                   "leaves 330 self-intersecting face pairs where the calf folds onto the "
-                   "hamstrings (the two limbs' skins interpenetrate as volumes, up to 12 mm)")
+                   "leaves 289 self-intersecting face pairs where the calf folds onto the "
+                   "hamstrings (the two limbs' skins interpenetrate as volumes, up to 12 mm; "
+                   "330 before the crease's relaxation)")
 def test_no_self_intersection_at_150_degree_knee(knee_150):
     assert knee_150["self_intersections"] == 0
 
@@ -601,6 +602,35 @@ def test_crossing_tracker_finds_what_a_new_broad_phase_finds(body, model):
         found = _pair_set(tracker.update(x, moved))
         assert _pair_set(model.contact.crossing(x)) <= found
         assert found <= _pair_set(intersecting_pairs(x, model.faces)) and found
+
+
+def test_relaxation_smooths_only_round_the_crossings(body, model):
+    """The crease's relaxation moves the corners of the crossing faces and two rings round them,
+    nothing else, and leaves them smoother (a smaller umbrella Laplacian)."""
+    from muscletrace.skin.contact import RELAX_RINGS
+
+    x = model.solve(body.frame(_pose(body, **ELBOW_140))).vertices
+    c = model.contact
+    pairs = c.crossing(x)
+    assert len(pairs)
+    y, moved = c.relax(x, pairs)
+    region = np.zeros(len(x), bool)
+    region[np.unique(model.faces[pairs.ravel()])] = True
+    edges = c.edges
+    for _ in range(RELAX_RINGS):
+        grow = region.copy()
+        grow[edges[region[edges[:, 0]], 1]] = True
+        grow[edges[region[edges[:, 1]], 0]] = True
+        region = grow
+    np.testing.assert_array_equal(moved, region)
+    np.testing.assert_array_equal(y[~region], x[~region])
+    assert np.all(np.linalg.norm(y[region] - x[region], axis=1) > 0)
+
+    def umbrella(p):
+        return np.linalg.norm((c.adjacency[region] @ p) / c.degree[region, None] - p[region],
+                              axis=1).sum()
+
+    assert umbrella(y) < 0.8 * umbrella(x)
 
 
 def test_tube_distances_see_the_whole_muscle(body, model):
@@ -797,10 +827,11 @@ def test_export_user_errors(tmp_path):
 
 @pytest.mark.slow
 @pytest.mark.xfail(strict=True, reason="measured at the coarse resolution (every third frame): "
-                   "elbow_bend has 5-61 crossing face pairs (the coarse thumb, and the elbow "
-                   "crease from about 110° on), example_wave 0-82 (the raised arm), knee_kick "
-                   "173-517 (the guard's elbows, the chambered knee), nunchaku 43-206 (the "
-                   "guard, the arm across the chest)")
+                   "elbow_bend has 7-55 crossing face pairs (the coarse thumb, and the elbow "
+                   "crease from about 110° on), example_wave 0-79 (the raised arm), knee_kick "
+                   "108-424 (the guard's elbows, the chambered knee), nunchaku 27-154 (the "
+                   "guard, the arm across the chest); 6961 in all (10130 before the creases' "
+                   "relaxation)")
 @pytest.mark.parametrize("path", ALL_MOTIONS, ids=ALL_IDS)
 def test_every_bundled_frame_clean(body, path):
     from muscletrace.frame import evaluate
@@ -817,7 +848,7 @@ def test_every_bundled_frame_clean(body, path):
 @pytest.mark.parametrize("path", ALL_MOTIONS, ids=ALL_IDS)
 def test_no_penetration_in_any_frame(body, path):
     """The skin of every frame of every bundled motion stays out of every muscle and bone mesh
-    (coarse, every third frame: 0.56 mm deep at most; before the last check against the exact
+    (coarse, every third frame: 0.2 mm deep at most; before the last check against the exact
     meshes 241 vertices were more than 1 mm inside, the deepest 8.8 mm)."""
     from muscletrace.frame import evaluate
     from muscletrace.motion import load_motion

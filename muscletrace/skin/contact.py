@@ -23,6 +23,8 @@ the outer side of the other. Per round:
    do not face each other are a fold of one sheet: their corners move to the mean of their
    neighbours (a Laplacian step), which unfolds it.
 
+After the rounds, the skin round the faces still crossing is smoothed (:meth:`SelfContact.relax`).
+
 The caller re-applies its constraints against the tissue after each round (:mod:`.film`).
 """
 
@@ -59,6 +61,14 @@ FACING = -0.2
 #: two near vertices whose rest normals make a cosine below this are on different sheets, however
 #: near they were on the rest skin
 REST_FACING = -0.5
+
+#: the relaxation of a crease after the pushes (:meth:`SelfContact.relax`): the corners of the
+#: crossing faces and this many rings round them ...
+RELAX_RINGS = 2
+#: ... take this many Laplacian steps ...
+RELAX_STEPS = 3
+#: ... each this fraction of the way to the mean of their neighbours
+RELAX_RATE = 0.5
 
 
 class SelfContact:
@@ -164,6 +174,30 @@ class SelfContact:
             out[fold] = mean
             moved[fold] = True
         return out, moved
+
+
+    def relax(self, x: np.ndarray, pairs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Smooth the skin round the crossing face ``pairs``: the corners of those faces and
+        :data:`RELAX_RINGS` rings round them take :data:`RELAX_STEPS` Laplacian steps of rate
+        :data:`RELAX_RATE` (the rest stay fixed). Where two limbs' skins interpenetrate the
+        pushes leave both crumpled, and crumpled sheets cross each other along a jagged line;
+        smoothed they cross less (default resolution, eight bundled frames: 7660 -> 5343
+        crossing face pairs). It also draws them a little nearer the tissue, which the caller's
+        last check against the tissue meshes undoes where they reach it. Returns the new
+        positions and the moved vertices (boolean, V)."""
+        moved = np.zeros(len(x), bool)
+        if not len(pairs):
+            return x, moved
+        moved[self.faces[np.unique(pairs.ravel())].ravel()] = True
+        for _ in range(RELAX_RINGS):
+            moved |= (self.adjacency @ moved.astype(float)) > 0
+        idx = np.flatnonzero(moved)
+        rows = self.adjacency[idx]
+        degree = self.degree[idx, None]
+        x = x.copy()
+        for _ in range(RELAX_STEPS):
+            x[idx] += RELAX_RATE * ((rows @ x) / degree - x[idx])
+        return x, moved
 
 
 class CrossingTracker:

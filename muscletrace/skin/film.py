@@ -52,7 +52,8 @@ independent.
 
 Last, a self-contact pass (:mod:`.contact`) finds the skin's own crossing triangles where two
 sheets meet and pushes them apart, out of the crease, re-applying the tissue constraints after
-each round (:data:`CONTACT_ROUNDS`; the round with the fewest crossings is kept). A vertex of a
+each round (:data:`CONTACT_ROUNDS`; the round with the fewest crossings is kept, and the skin
+round the faces that still cross is smoothed: :meth:`.SelfContact.relax`). A vertex of a
 crossing face counts as pressed from then on, so its floor against the tissue is
 :data:`CONTACT_FLOOR`, not half its thickness: the two sheets need that room, and with the
 larger floor the constraints pushed them straight back through each other (at the default
@@ -65,7 +66,7 @@ tube primitives measure a muscle up to a few millimetres too far out, and where 
 overlap by 1-2 cm (calf against hamstrings, biceps against brachioradialis) or a fan folds
 (pectoralis with the arm across the chest) the film's floors kept from one tissue could leave
 the skin inside another (coarse, every third bundled frame: 241 vertices more than 1 mm inside
-and up to 8.8 mm deep before this check, none and 0.18 mm after).
+and up to 8.8 mm deep before this check, none and 0.2 mm after).
 
 What this does not do (measured, see the tests marked xfail): deep creases (140° elbow, 150°
 knee, the chambered kick) still leave crossing face pairs (the contact pass removes about half
@@ -682,9 +683,10 @@ class SkinModel:
     def _untangle(self, x: np.ndarray, query: FrameQuery, h: np.ndarray, q):
         """Self-contact rounds (:mod:`.contact`): push crossing sheets of the skin apart, then
         re-apply the tissue constraints to the moved vertices. Stops when nothing crosses;
-        returns the round with the fewest crossing face pairs (the rounds need not improve
-        monotonically where the tissue leaves no room), its query and the rounds run. After the
-        first round only the skin round the moved vertices is searched again
+        takes the round with the fewest crossing face pairs (the rounds need not improve
+        monotonically where the tissue leaves no room) and smooths the skin round those that
+        still cross (:meth:`.SelfContact.relax`); returns it, its query and the rounds run.
+        After the first round only the skin round the moved vertices is searched again
         (:class:`.CrossingTracker`)."""
         best = None
         rounds = 0
@@ -693,7 +695,7 @@ class SkinModel:
         touching = np.zeros(len(x), bool)
         for rounds in range(CONTACT_ROUNDS + 1):
             if best is None or len(pairs) < best[0]:
-                best = (len(pairs), x, q)
+                best = (len(pairs), x, q, pairs)
             if not len(pairs) or rounds == CONTACT_ROUNDS:
                 break
             before = x
@@ -704,7 +706,8 @@ class SkinModel:
             x, q = self._constrain(x, query, h, self._requery(query, x, q, moved),
                                    touching=touching)
             pairs = tracker.update(x, np.any(x != before, axis=1))
-        return best[1], best[2], rounds
+        x, moved = self.contact.relax(best[1], best[3])
+        return x, self._requery(query, x, best[2], moved), rounds
 
     def _iterate(self, x: np.ndarray, query: FrameQuery, h: np.ndarray, eps1: float,
                  eps2: float, iterations: int, q=None, cover: np.ndarray | None = None):
