@@ -535,6 +535,20 @@ class TissueModel:
         g = w / np.maximum(rho, 1e-12)[:, None]
         return rho - rad, g
 
+    def tube_bounds(self, pose: TissuePose, points: np.ndarray,
+                    segments: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Bounds (lower, upper) on :meth:`tube_pairs`' distances, from the distance r to the
+        segment's midpoint alone: the axis is within half the segment's length of it and the
+        section's radius between the least and the greatest semi-axis of its two rings, so
+        ``r − half − greatest <= d <= r − least``."""
+        r0, r1 = self.segments[:, 0], self.segments[:, 1]
+        mid = 0.5 * (pose.centre[r0] + pose.centre[r1])
+        half = 0.5 * np.linalg.norm(pose.centre[r1] - pose.centre[r0], axis=1)
+        ab = np.stack([pose.a[r0], pose.b[r0], pose.a[r1], pose.b[r1]], 1)
+        w = points - mid[segments]
+        r = np.sqrt(_dot(w, w))
+        return r - (half + ab.max(1))[segments], r - ab.min(1)[segments]
+
     def sheet_pairs(self, pose: TissuePose, points: np.ndarray, sheet: np.ndarray):
         """Signed distance and gradient from points (P, 3) to fan sheet lenses (P,): a disc of
         radius r in the sheet's tangent plane whose half thickness falls from T at its centre as
@@ -679,6 +693,9 @@ class Binding:
                 v, p, gv = v[idx], p[idx], gv[sel]
                 start = np.cumsum(counts) - counts
                 gid = np.repeat(np.arange(len(sel)), counts)
+            if kind == KIND_TUBE:
+                v, p, start, gid = self._prune_tubes(model, pose, points, v, p, start, gid,
+                                                     keep or 0.0)
             d, g = fns[kind](pose, points[v], p)
             if keep is not None:
                 queried.append((kind, is_own, v, p, d))
@@ -695,6 +712,23 @@ class Binding:
             if near.any():
                 groups.append((kind, is_own, v[near], p[near]))
         return q, Binding._from_groups(self.n_vertices, groups)
+
+    @staticmethod
+    def _prune_tubes(model: TissueModel, pose: TissuePose, points: np.ndarray, v: np.ndarray,
+                     p: np.ndarray, start: np.ndarray, gid: np.ndarray, keep: float):
+        """The tube pairs (v, p; runs by vertex at ``start``, ``gid``) that can be their
+        vertex's nearest or come within ``keep`` of it: a pair whose lower bound
+        (:meth:`TissueModel.tube_bounds`) is beyond the least upper bound of its run by more
+        than ``keep`` is neither, so the distances, the nearest and the pairs kept are those of
+        all pairs. (A vertex bound to a muscle is bound to all its segments, most of them far
+        along the muscle from the vertex.) Every run keeps the pair of its least upper bound."""
+        lo, hi = model.tube_bounds(pose, points[v], p)
+        live = lo <= np.minimum.reduceat(hi, start)[gid] + keep
+        if live.all():
+            return v, p, start, gid
+        gid = gid[live]
+        start = np.flatnonzero(np.concatenate([[True], gid[1:] != gid[:-1]]))
+        return v[live], p[live], start, gid
 
     def replaced(self, other: Binding, vertices: np.ndarray) -> Binding:
         """This binding with the pairs of the ``vertices`` (boolean, V) replaced by those of
