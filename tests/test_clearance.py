@@ -56,7 +56,7 @@ def test_a_vertex_in_the_lens_of_two_overlapping_meshes_leaves_both():
     assert not tissue.inside(out).any()
     # about the shortest way out of the union: against a dense search over 1000 directions of
     # the exact spheres, at most a tenth and a millimetre further (the march samples 66 or so
-    # directions every half millimetre)
+    # directions every 2 mm, then back along the nearest every half millimetre)
     rng = np.random.default_rng(3)
     dirs = rng.normal(size=(1000, 3))
     dirs /= np.linalg.norm(dirs, axis=1, keepdims=True)

@@ -16,8 +16,9 @@ inside is moved out:
 2. where none does (the lens where two muscles overlap, or muscles meeting round a vertex, where
    the nearest way out of one leads into another) the vertex marches: along the skin's normal,
    against it, towards each mesh's nearest surface point and along :data:`MARCH_DIRECTIONS`
-   directions over the sphere, sampled every :data:`MARCH_STEP` up to :data:`MARCH_REACH`, and
-   takes the nearest sample outside every mesh.
+   directions over the sphere, sampled every :data:`MARCH_COARSE` up to :data:`MARCH_REACH`,
+   and takes the nearest sample outside every mesh, refined back along its direction to
+   :data:`MARCH_STEP`.
 
 No vertex moves further than :data:`MARCH_REACH`; one with no way out within it keeps its place.
 
@@ -41,12 +42,12 @@ from .queries import RayParity, closest_on_triangles, face_tree
 #: how far (m) beyond the surface a vertex moved out of a mesh is put
 MARGIN = 0.0003
 
-#: the march along the normal: sample spacing and reach (m)
-MARCH_STEP = 0.0005
+#: the march: its reach (m), the spacing of the samples it tries in every direction (m), in
+#: chunks of this many, and the spacing (m) of those it then tries back along the best one
 MARCH_REACH = 0.04
-
-#: ... in chunks of this many samples per direction
-MARCH_CHUNK = 4
+MARCH_COARSE = 0.002
+MARCH_CHUNK = 2
+MARCH_STEP = 0.0005
 
 #: directions (a Fibonacci sphere) also tried by the march, for a vertex where muscles meet
 MARCH_DIRECTIONS = 64
@@ -162,6 +163,22 @@ class Tissue:
                 out[box if sub is None else sub[box], j] = part.parity.inside(local[box])
         return out
 
+    def inside_any(self, points: np.ndarray) -> np.ndarray:
+        """Boolean (N,): which of the points lie inside any mesh (a point found inside one is
+        not tested against the rest)."""
+        out = np.zeros(len(points), bool)
+        rest = np.arange(len(points))
+        for j, part in enumerate(self.parts):
+            if not len(rest):
+                break
+            local = self._local(points[rest], j)
+            box = np.flatnonzero(np.all((local >= part.lo) & (local <= part.hi), axis=1))
+            if len(box):
+                hit = box[part.parity.inside(local[box])]
+                out[rest[hit]] = True
+                rest = np.delete(rest, hit)
+        return out
+
     def nearest(self, points: np.ndarray, j: int) -> np.ndarray:
         """The nearest points (N, 3) on the surface of mesh j."""
         local = self._local(points, j)
@@ -207,7 +224,7 @@ def clear_tissue(x: np.ndarray, faces: np.ndarray, tissue: Tissue,
         out /= np.maximum(np.linalg.norm(out, axis=1, keepdims=True), 1e-12)
         exits[sel] = cp + MARGIN * out
     length = np.linalg.norm(exits - x[idx[rows]], axis=1)
-    ok = (length <= MARCH_REACH) & ~tissue.inside(exits).any(1)
+    ok = (length <= MARCH_REACH) & ~tissue.inside_any(exits)
     # each vertex takes the nearest of its ways out that is outside every mesh ...
     order = np.lexsort((length + np.where(ok, 0.0, np.inf), rows))
     first = order[np.r_[True, rows[order][1:] != rows[order][:-1]]]
@@ -242,26 +259,37 @@ def _march(x: np.ndarray, faces: np.ndarray, verts: np.ndarray, tissue: Tissue) 
     dirs /= np.maximum(norm, 1e-12)[:, :, None]
     # a zero direction (towards a mesh the vertex is not in) never counts
     valid = norm > 0.5
-    steps = np.arange(1, int(round(MARCH_REACH / MARCH_STEP)) + 1) * MARCH_STEP
+    coarse = np.arange(1, int(round(MARCH_REACH / MARCH_COARSE)) + 1) * MARCH_COARSE
+    fine = np.arange(-int(round(MARCH_COARSE / MARCH_STEP)) + 1, 1) * MARCH_STEP  # (.., 0]
     out = p0.copy()
     todo = np.arange(len(verts))
-    # out from the vertex a few samples at a time, so that most stop after the first few
-    for chunk in np.array_split(steps, max(1, len(steps) // MARCH_CHUNK)):
+    # out from the vertex a few coarse samples at a time, so that most stop after the first few
+    for chunk in np.array_split(coarse, max(1, len(coarse) // MARCH_CHUNK)):
         if not len(todo):
             break
         n, nd, ns = len(todo), dirs.shape[1], len(chunk)
         p = (p0[todo][:, None, None, :]
              + chunk[None, None, :, None] * dirs[todo][:, :, None, :])  # (n, D, S, 3)
-        free = ~tissue.inside(p.reshape(-1, 3)).any(1).reshape(n, nd, ns)
+        free = ~tissue.inside_any(p.reshape(-1, 3)).reshape(n, nd, ns)
         free &= valid[todo][:, :, None]
-        hit = free.any(2)  # (n, D)
-        first = np.where(hit, np.argmax(free, axis=2), ns)
-        # the nearest: the least step, and of those the first direction (the normal first)
-        best = np.argmin(first, axis=1)
-        s = first[np.arange(n), best]
-        found = s < ns
-        rows = todo[found]
-        out[rows] += (chunk[s[found]] + MARGIN)[:, None] * dirs[rows, best[found]]
+        first = np.where(free.any(2), np.argmax(free, axis=2), ns)  # (n, D)
+        k = first.min(axis=1)
+        found = k < ns
+        rows, k, first = todo[found], k[found], first[found]
+        # back along every direction that reached the least coarse step, to the first free
+        # fine sample before it; the nearest of those (of equals, the first direction: the
+        # normal first)
+        tied = first == k[:, None]  # (m, D)
+        r, c = np.nonzero(tied)
+        s = chunk[k[r]][:, None] + fine[None, :]  # (T, F), the last one the free coarse sample
+        q = p0[rows[r]][:, None, :] + s[:, :, None] * dirs[rows[r], c][:, None, :]
+        ok = ~tissue.inside_any(q.reshape(-1, 3)).reshape(len(r), len(fine))
+        ok[:, -1] = True
+        reach = np.full(tied.shape, np.inf)
+        reach[r, c] = s[np.arange(len(r)), np.argmax(ok, axis=1)]
+        best = np.argmin(reach, axis=1)
+        length = reach[np.arange(len(rows)), best]
+        out[rows] += (length + MARGIN)[:, None] * dirs[rows, best]
         todo = todo[~found]
     return out
 
