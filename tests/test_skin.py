@@ -633,6 +633,41 @@ def test_relaxation_smooths_only_round_the_crossings(body, model):
     assert umbrella(y) < 0.8 * umbrella(x)
 
 
+def test_tube_pruning_changes_no_distance(body, model, monkeypatch):
+    """The tube bounds hold for every bound pair (lower <= distance <= upper), and the query
+    with the far tube pairs skipped gives the same distances, gradients and kept pairs as the
+    query of every pair."""
+    from muscletrace.skin.queries import KIND_TUBE, Binding, FrameQuery
+
+    frame = body.frame(_pose(body, **KNEE_150))
+    tm = model.tissue
+    pose = tm.pose(model._muscle_vertices(frame), frame.node_rotations, frame.node_translations)
+    x = model._lbs(frame.node_rotations, frame.node_translations)
+    b = model.binding
+    tube = b.kind == KIND_TUBE
+    v, p = b.vertex[tube], b.prim[tube]
+    d, _ = tm.tube_pairs(pose, x[v], p)
+    lo, hi = tm.tube_bounds(pose, x[v], p)
+    assert np.all(lo <= d + 1e-12) and np.all(d <= hi + 1e-12)
+    # and most of the pairs are skipped (the whole-muscle binding; measured: 266,305 -> 43,670
+    # at the coarse resolution, 1,534,763 -> 251,764 at the default)
+    kind, _, gv, gp, start, gid, _ = next(g for g in b.groups if g[0] == KIND_TUBE)
+    kept = Binding._prune_tubes(tm, pose, x, gv, gp, start, gid, FrameQuery.MARGIN)[0]
+    assert len(kept) < 0.6 * len(gv)
+    pruned_q = FrameQuery(b, tm, pose)
+    q1 = pruned_q.refresh(x)
+    monkeypatch.setattr(Binding, "_prune_tubes", staticmethod(
+        lambda model, pose, points, v, p, start, gid, keep: (v, p, start, gid)))
+    full_q = FrameQuery(b, tm, pose)
+    q2 = full_q.refresh(x)
+    for a, c in zip(q1, q2):
+        np.testing.assert_array_equal(a, c)
+    assert len(pruned_q.active.groups) == len(full_q.active.groups)
+    for g1, g2 in zip(pruned_q.active.groups, full_q.active.groups):
+        np.testing.assert_array_equal(g1[2], g2[2])
+        np.testing.assert_array_equal(g1[3], g2[3])
+
+
 def test_tube_distances_see_the_whole_muscle(body, model):
     """A vertex bound to a tube muscle is bound to all of its segments, so in any pose its
     bound distance is that to the muscle's nearest segment: against the muscle meshes, for skin
