@@ -519,18 +519,19 @@ def arm_girths(body, model):
 
 def test_biceps_bulge_shows_in_the_skin(arm_girths):
     """The upper arm's girth grows from 0° to 140° with either k (coarse: measured 15.1 and
-    13.1 mm), and the thicker build is thicker throughout."""
+    23.6 mm), and the thicker build is thicker throughout."""
     girth = arm_girths
     for k in ("1.0", "1.5"):
         assert girth[k, 31] - girth[k, 1] > 0.005
     assert girth["1.5", 1] > girth["1.0", 1] + 0.03
 
 
-@pytest.mark.xfail(strict=True, reason="measured at the coarse resolution: the girth grows "
-                   "15.1 mm with k = 1.0 and 13.1 mm with k = 1.5 (before the forearm's twist "
-                   "was spread along it, 15.1 and 15.8 mm); see the default-resolution test for "
-                   "why the skin's girth need not grow more with k")
 def test_biceps_bulge_grows_more_with_k(arm_girths):
+    """The upper arm's girth grows more from 0° to 140° with k = 1.5 than with k = 1.0 (coarse:
+    measured 23.6 vs 15.1 mm; 13.1 vs 15.1 mm before the skin was kept its thickness from
+    foreign tissue on its own side). At the default resolution it does not (14.5 vs 6.8 mm,
+    see the slow test there): the section's girth at 140° moves with what the skin does
+    round the crease, and the two resolutions move it opposite ways."""
     girth = arm_girths
     assert girth["1.5", 31] - girth["1.5", 1] > girth["1.0", 31] - girth["1.0", 1]
 
@@ -549,7 +550,7 @@ def test_no_penetration_at_140_degree_elbow(elbow_140):
 
 
 @pytest.mark.xfail(strict=True, reason="measured at the coarse resolution: 140° elbow flexion "
-                   "leaves 48 self-intersecting face pairs in the elbow crease after the "
+                   "leaves 46 self-intersecting face pairs in the elbow crease after the "
                    "self-contact pass and the crease's relaxation (56 before the relaxation); "
                    "the crease needs contact that converges where the tissue leaves no room")
 def test_no_self_intersection_at_140_degree_elbow(elbow_140):
@@ -570,9 +571,10 @@ def test_no_penetration_at_150_degree_knee(knee_150):
 
 
 @pytest.mark.xfail(strict=True, reason="measured at the coarse resolution: 150° knee flexion "
-                   "leaves 289 self-intersecting face pairs where the calf folds onto the "
+                   "leaves 225 self-intersecting face pairs where the calf folds onto the "
                    "hamstrings (the two limbs' skins interpenetrate as volumes, up to 12 mm; "
-                   "330 before the crease's relaxation)")
+                   "330 before the crease's relaxation, 289 before the skin was kept its "
+                   "thickness from the calf beside the hamstrings)")
 def test_no_self_intersection_at_150_degree_knee(knee_150):
     assert knee_150["self_intersections"] == 0
 
@@ -862,10 +864,10 @@ def test_export_user_errors(tmp_path):
 
 @pytest.mark.slow
 @pytest.mark.xfail(strict=True, reason="measured at the coarse resolution (every third frame): "
-                   "elbow_bend has 7-55 crossing face pairs (the coarse thumb, and the elbow "
-                   "crease from about 110° on), example_wave 0-79 (the raised arm), knee_kick "
-                   "108-424 (the guard's elbows, the chambered knee), nunchaku 27-154 (the "
-                   "guard, the arm across the chest); 6961 in all (10130 before the creases' "
+                   "elbow_bend has 6-53 crossing face pairs (the coarse thumb, and the elbow "
+                   "crease from about 110° on), example_wave 0-73 (the raised arm), knee_kick "
+                   "105-410 (the guard's elbows, the chambered knee), nunchaku 13-145 (the "
+                   "guard, the arm across the chest); 6428 in all (10130 before the creases' "
                    "relaxation)")
 @pytest.mark.parametrize("path", ALL_MOTIONS, ids=ALL_IDS)
 def test_every_bundled_frame_clean(body, path):
@@ -1030,13 +1032,14 @@ def test_default_resolution_fist_is_covered(body):
 
 @pytest.mark.slow
 @pytest.mark.xfail(strict=True, reason="measured at the default resolution: the upper-arm girth "
-                   "grows 14.7 mm (30.2 -> 31.7 cm) from 0° to 140° with k = 1.0 but only 10.9 mm "
-                   "(38.6 -> 39.7 cm) with k = 1.5 (at the coarse resolution 15.1 vs 13.1 mm). "
-                   "The skin keeps 4-10 mm from the muscles all round that section in all four "
-                   "cases; the muscles' convex hull there grows more with k (21.8 vs 26.1 mm) "
-                   "but the triceps thins much more (its section's hull perimeter "
-                   "14.0 -> 12.3 cm at k = 1, 20.4 -> 15.9 cm at k = 1.5), and the skin, "
-                   "smooth over only about 3 mm at the default weights, follows the sulci "
+                   "grows 14.5 mm (30.2 -> 31.7 cm) from 0° to 140° with k = 1.0 but only 6.8 mm "
+                   "(38.6 -> 39.2 cm) with k = 1.5 (10.9 mm before the skin was kept its "
+                   "thickness from foreign tissue on its own side; at the coarse resolution "
+                   "15.1 vs 23.6 mm). Measured earlier: the skin keeps 4-10 mm from the muscles "
+                   "all round that section; the muscles' convex hull there grows more with k "
+                   "(21.8 vs 26.1 mm) but the triceps thins much more (its section's hull "
+                   "perimeter 14.0 -> 12.3 cm at k = 1, 20.4 -> 15.9 cm at k = 1.5), and the "
+                   "skin, smooth over only about 3 mm at the default weights, follows the sulci "
                    "between the heads rather than the hull")
 def test_biceps_bulge_grows_more_with_k_at_the_default_resolution(body):
     from muscletrace.frame import evaluate

@@ -590,8 +590,9 @@ class SkinModel:
                  cover: np.ndarray | None = None) -> np.ndarray:
         """Target points p for the solve: each vertex's closest point on its own tissue's offset
         surface (distance h), moved onto its own side of the bisector between its own and any
-        foreign tissue (linearised at x), and moved out over any of the tissue points ``cover``
-        that the skin at x leaves outside it (:meth:`_coverage`)."""
+        foreign tissue (linearised at x), moved out over any of the tissue points ``cover``
+        that the skin at x leaves outside it (:meth:`_coverage`), and kept ``h`` from any
+        foreign tissue on the vertex's own side."""
         do, go, df, gf = q
         p = x - (do - h)[:, None] * go
         gphi = gf - go
@@ -606,6 +607,17 @@ class SkinModel:
             v, out, normal = v[free], out[free], normal[free]
             short = out - np.einsum("ij,ij->i", p[v] - x[v], normal)
             p[v] += np.maximum(short, 0.0)[:, None] * normal
+        # foreign tissue that does not face the own across the vertex lies under it as the own
+        # does (the calf beside the hamstrings under the skin at the side of a bent knee): the
+        # target keeps the thickness from it too, so the skin there covers the union of the two
+        # as the energy's distance (to the nearest tissue) measures it, instead of following the
+        # own tissue into the other limb's skin (crossing face pairs: coarse, every third
+        # bundled frame 6951 -> 6428; default, eight frames 5292 -> 4962)
+        over = np.isfinite(df) & ~_facing(go, gf, df)
+        if over.any():
+            short = np.maximum(h, 0.0) - (df + np.einsum("ij,ij->i", gf, p - x))
+            lift = over & (short > 0)
+            p[lift] += short[lift, None] * gf[lift]
         return p
 
     def _coverage(self, x: np.ndarray, tissue: np.ndarray, h: np.ndarray):
