@@ -37,7 +37,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..mesh import vertex_normals
-from .queries import RayParity, closest_on_triangles, face_tree
+from .queries import RayParity, face_tree, nearest_on_faces
 
 #: how far (m) beyond the surface a vertex moved out of a mesh is put
 MARGIN = 0.0003
@@ -146,6 +146,13 @@ class Tissue:
         fr = self.frames[j]
         return points if fr is None else (points - fr[1]) @ fr[0]
 
+    def _hits(self, j: int, points: np.ndarray) -> np.ndarray:
+        """Indices of the points (N, 3) inside mesh j."""
+        part = self.parts[j]
+        local = self._local(points, j)
+        box = np.flatnonzero(np.all((local >= part.lo) & (local <= part.hi), axis=1))
+        return box[part.parity.inside(local[box])] if len(box) else box
+
     def inside(self, points: np.ndarray, among: dict[str, np.ndarray] | None = None
                ) -> np.ndarray:
         """Boolean (N, M): which of the points lie inside which mesh; with ``among`` (kind ->
@@ -154,13 +161,10 @@ class Tissue:
         if not len(points):
             return out
         which = {k: np.flatnonzero(v) for k, v in (among or {}).items()}
-        for j, part in enumerate(self.parts):
+        for j in range(len(self.parts)):
             sub = which.get(self.kinds[j])
-            p = points if sub is None else points[sub]
-            local = self._local(p, j)
-            box = np.flatnonzero(np.all((local >= part.lo) & (local <= part.hi), axis=1))
-            if len(box):
-                out[box if sub is None else sub[box], j] = part.parity.inside(local[box])
+            hit = self._hits(j, points if sub is None else points[sub])
+            out[hit if sub is None else sub[hit], j] = True
         return out
 
     def inside_any(self, points: np.ndarray) -> np.ndarray:
@@ -168,31 +172,19 @@ class Tissue:
         not tested against the rest)."""
         out = np.zeros(len(points), bool)
         rest = np.arange(len(points))
-        for j, part in enumerate(self.parts):
+        for j in range(len(self.parts)):
             if not len(rest):
                 break
-            local = self._local(points[rest], j)
-            box = np.flatnonzero(np.all((local >= part.lo) & (local <= part.hi), axis=1))
-            if len(box):
-                hit = box[part.parity.inside(local[box])]
-                out[rest[hit]] = True
-                rest = np.delete(rest, hit)
+            hit = self._hits(j, points[rest])
+            out[rest[hit]] = True
+            rest = np.delete(rest, hit)
         return out
 
     def nearest(self, points: np.ndarray, j: int) -> np.ndarray:
         """The nearest points (N, 3) on the surface of mesh j."""
-        local = self._local(points, j)
         tree, corners, _ = self.parts[j].tree
-        _, idx = tree.query(local, k=min(NEAREST_K, len(corners)))
-        idx = idx.reshape(len(local), -1)
-        best = np.full(len(local), np.inf)
-        out = local.copy()
-        for col in range(idx.shape[1]):
-            c = corners[idx[:, col]]
-            cp, _ = closest_on_triangles(local, c[:, 0], c[:, 1], c[:, 2])
-            d = np.linalg.norm(local - cp, axis=1)
-            better = d < best
-            best[better], out[better] = d[better], cp[better]
+        _, out = nearest_on_faces(self._local(points, j), tree, corners,
+                                  min(NEAREST_K, len(corners)))
         fr = self.frames[j]
         return out if fr is None else out @ fr[0].T + fr[1]
 

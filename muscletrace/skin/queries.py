@@ -163,25 +163,38 @@ def face_tree(meshes: list[tuple[np.ndarray, np.ndarray]]):
     return cKDTree(centre), corners, float(radius)
 
 
+def nearest_on_faces(points: np.ndarray, tree, corners: np.ndarray, k: int,
+                     bound: float = np.inf) -> tuple[np.ndarray, np.ndarray]:
+    """The nearest points on the faces (``corners`` (F, 3, 3), ``tree`` over their centroids,
+    :func:`face_tree`) to points (N, 3), among the ``k`` faces whose centroids are nearest and
+    within ``bound``: their distances (``inf`` where no centroid is within ``bound``) and the
+    points (the query point itself there)."""
+    best = np.full(len(points), np.inf)
+    out = np.array(points, float)
+    if not len(points):
+        return best, out
+    dist, idx = tree.query(points, k=k, distance_upper_bound=bound, workers=2)
+    dist, idx = dist.reshape(len(points), -1), idx.reshape(len(points), -1)
+    for col in range(idx.shape[1]):
+        ok = np.flatnonzero(np.isfinite(dist[:, col]))
+        if not len(ok):
+            continue
+        c = corners[idx[ok, col]]
+        cp, _ = closest_on_triangles(points[ok], c[:, 0], c[:, 1], c[:, 2])
+        d = np.linalg.norm(points[ok] - cp, axis=1)
+        better = d < best[ok]
+        best[ok[better]], out[ok[better]] = d[better], cp[better]
+    return best, out
+
+
 def unsigned_distance(points: np.ndarray, meshes: list[tuple[np.ndarray, np.ndarray]],
                       limit: float, k: int = 6, tree=None) -> np.ndarray:
     """Distance from points (N, 3) to the nearest triangle of ``meshes`` ((vertices, faces) pairs),
     exact up to the choice of the ``k`` nearest face centroids as candidates; ``limit`` where no
     face is within ``limit``."""
     tree, corners, radius = tree or face_tree(meshes)
-    out = np.full(len(points), float(limit))
-    if not len(points):
-        return out
-    dist, idx = tree.query(points, k=k, distance_upper_bound=limit + radius, workers=2)
-    dist, idx = dist.reshape(len(points), -1), idx.reshape(len(points), -1)
-    for col in range(idx.shape[1]):
-        ok = np.isfinite(dist[:, col])
-        if not ok.any():
-            continue
-        c = corners[idx[ok, col]]
-        cp, _ = closest_on_triangles(points[ok], c[:, 0], c[:, 1], c[:, 2])
-        out[ok] = np.minimum(out[ok], np.linalg.norm(points[ok] - cp, axis=1))
-    return out
+    best, _ = nearest_on_faces(points, tree, corners, k, limit + radius)
+    return np.minimum(best, float(limit))
 
 
 # ------------------------------------------------------------------------------------------------
@@ -943,4 +956,4 @@ def inside_depth(points: np.ndarray, meshes: list[tuple[np.ndarray, np.ndarray]]
 
 __all__ = ["Binding", "FrameQuery", "GridSDF", "RayParity", "TissueModel", "TissuePose",
            "candidate_pairs", "closest_on_triangles", "first_min", "inside_depth", "inside_grid",
-           "inside_points", "merge_queries", "unsigned_distance"]
+           "inside_points", "merge_queries", "nearest_on_faces", "unsigned_distance"]
