@@ -119,3 +119,23 @@ def body_frame():
     values[sk.channel_index["elbow_r.flexion"]] = 100
     values[sk.channel_index["knee_l.flexion"]] = 60
     return body, body.frame(values)
+
+
+def test_a_vertex_with_only_a_thin_gap_out_stops_in_the_gap():
+    """Out of a 1.9 mm ball whose only way out within reach is a 0.2 mm gap before a thick
+    shell: the nearest exit plus the margin lies in the shell, so the vertex marches; the free
+    sample it finds is in the gap, and the margin beyond it would reach into the shell again, so
+    it stays at the free sample (it ended 0.9 mm inside a muscle so, at the coarse resolution,
+    knee_kick frame 11)."""
+    ball = _sphere(np.zeros(3), 0.0019, subdivisions=4)
+    outer, inner = _sphere(np.zeros(3), 0.06), _sphere(np.zeros(3), 0.0021, subdivisions=4)
+    shell = (np.concatenate([outer[0], inner[0]]),
+             np.concatenate([outer[1], inner[1][:, ::-1] + len(outer[0])]))
+    tissue = Tissue([ball, shell])
+    # one vertex in the ball, two of its triangle's corners far off in the shell (not tested)
+    x = np.array([[1e-4, 2e-4, 0.0], [0.03, 0.0, 0.0], [0.0, 0.03, 0.0]])
+    out, moved = clear_tissue(x, np.array([[0, 1, 2]]), tissue, candidates=np.array([0]))
+    assert moved.tolist() == [0]
+    assert not tissue.inside_any(out[:1]).any()
+    r = np.linalg.norm(out[0])
+    assert 0.0019 < r < 0.0021

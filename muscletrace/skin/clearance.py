@@ -18,7 +18,7 @@ inside is moved out:
    against it, towards each mesh's nearest surface point and along :data:`MARCH_DIRECTIONS`
    directions over the sphere, sampled every :data:`MARCH_COARSE` up to :data:`MARCH_REACH`,
    and takes the nearest sample outside every mesh, refined back along its direction to
-   :data:`MARCH_STEP`.
+   :data:`MARCH_STEP`, and :data:`MARGIN` beyond it where that is outside every mesh too.
 
 No vertex moves further than :data:`MARCH_REACH`; one with no way out within it keeps its place.
 
@@ -234,8 +234,9 @@ def _march(x: np.ndarray, faces: np.ndarray, verts: np.ndarray, tissue: Tissue) 
     outside every mesh along the skin's normal, against it (a sheet pressed into the tissue of
     the part it faces backs out), towards the nearest surface point of each mesh the vertex
     is in, or along any of :data:`MARCH_DIRECTIONS` directions spread over the sphere (where
-    several muscles meet, the way out of one leads into another), :data:`MARGIN` further; a vertex
-    with no such sample within :data:`MARCH_REACH` keeps its place."""
+    several muscles meet, the way out of one leads into another), :data:`MARGIN` further (or
+    the sample itself where that margin reaches into a mesh: a thin gap between two meshes); a
+    vertex with no such sample within :data:`MARCH_REACH` keeps its place."""
     p0 = x[verts]
     normal = vertex_normals(x, faces)[verts]
     dirs = [normal, -normal] + [np.broadcast_to(d, p0.shape) for d in _SPHERE]
@@ -281,7 +282,12 @@ def _march(x: np.ndarray, faces: np.ndarray, verts: np.ndarray, tissue: Tissue) 
         reach[r, c] = s[np.arange(len(r)), np.argmax(ok, axis=1)]
         best = np.argmin(reach, axis=1)
         length = reach[np.arange(len(rows)), best]
-        out[rows] += (length + MARGIN)[:, None] * dirs[rows, best]
+        step = dirs[rows, best]
+        out[rows] += (length + MARGIN)[:, None] * step
+        # the margin beyond the free sample can reach into a mesh where two meshes leave only a
+        # thin gap between them: there the free sample itself is taken
+        into = tissue.inside_any(out[rows])
+        out[rows[into]] = p0[rows[into]] + length[into, None] * step[into]
         todo = todo[~found]
     return out
 
