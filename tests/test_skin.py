@@ -519,7 +519,7 @@ def arm_girths(body, model):
 
 def test_biceps_bulge_shows_in_the_skin(arm_girths):
     """The upper arm's girth grows from 0° to 140° with either k (coarse: measured 15.1 and
-    23.6 mm), and the thicker build is thicker throughout."""
+    23.8 mm), and the thicker build is thicker throughout."""
     girth = arm_girths
     for k in ("1.0", "1.5"):
         assert girth[k, 31] - girth[k, 1] > 0.005
@@ -528,10 +528,9 @@ def test_biceps_bulge_shows_in_the_skin(arm_girths):
 
 def test_biceps_bulge_grows_more_with_k(arm_girths):
     """The upper arm's girth grows more from 0° to 140° with k = 1.5 than with k = 1.0 (coarse:
-    measured 23.6 vs 15.1 mm; 13.1 vs 15.1 mm before the skin was kept its thickness from
-    foreign tissue on its own side). At the default resolution it does not (14.5 vs 6.8 mm,
-    see the slow test there): the section's girth at 140° moves with what the skin does
-    round the crease, and the two resolutions move it opposite ways."""
+    measured 23.8 vs 15.1 mm). At the default resolution it does not (14.5 vs 3.8 mm, see the
+    slow test there): the section's girth at 140° moves with what the skin does round the
+    crease and against the chest, and the two resolutions move it opposite ways."""
     girth = arm_girths
     assert girth["1.5", 31] - girth["1.5", 1] > girth["1.0", 31] - girth["1.0", 1]
 
@@ -549,11 +548,11 @@ def test_no_penetration_at_140_degree_elbow(elbow_140):
     assert elbow_140["max_penetration"] <= 0.001
 
 
-@pytest.mark.xfail(strict=True, reason="measured at the coarse resolution: 140° elbow flexion "
-                   "leaves 46 self-intersecting face pairs in the elbow crease after the "
-                   "self-contact pass and the crease's relaxation (56 before the relaxation); "
-                   "the crease needs contact that converges where the tissue leaves no room")
 def test_no_self_intersection_at_140_degree_elbow(elbow_140):
+    """The forearm's and the upper arm's skins meet in the crease of a 140° elbow without
+    crossing (coarse: 0 face pairs; 25 with four contact rounds, 46 before the own tissue was
+    cut at the elbow and the contact held against all foreign tissue, 56 before the crease's
+    relaxation)."""
     assert elbow_140["self_intersections"] == 0
 
 
@@ -571,10 +570,12 @@ def test_no_penetration_at_150_degree_knee(knee_150):
 
 
 @pytest.mark.xfail(strict=True, reason="measured at the coarse resolution: 150° knee flexion "
-                   "leaves 225 self-intersecting face pairs where the calf folds onto the "
-                   "hamstrings (the two limbs' skins interpenetrate as volumes, up to 12 mm; "
-                   "330 before the crease's relaxation, 289 before the skin was kept its "
-                   "thickness from the calf beside the hamstrings)")
+                   "leaves 241 self-intersecting face pairs where the calf folds onto the "
+                   "hamstrings (225 before the own tissue was cut at the knee, 330 before the "
+                   "crease's relaxation): the calf's and the hamstrings' muscle meshes "
+                   "themselves overlap there by 1-2 cm (the gastrocnemius holds 55 vertices of "
+                   "the semitendinosus, up to 15 mm deep), so the two skins have no room "
+                   "between them")
 def test_no_self_intersection_at_150_degree_knee(knee_150):
     assert knee_150["self_intersections"] == 0
 
@@ -589,10 +590,11 @@ def test_crossing_tracker_finds_what_a_new_broad_phase_finds(body, model):
     that do cross (the exact test over all pairs of the skin's faces)."""
     from muscletrace.skin.contact import CrossingTracker
 
-    frame = body.frame(_pose(body, **ELBOW_140))
+    frame = body.frame(_pose(body, **KNEE_150))
     x = model.solve(frame).vertices
     rng = np.random.default_rng(3)
     tracker = CrossingTracker(model.contact, x)
+    assert len(tracker.pairs)
     assert _pair_set(tracker.pairs) == _pair_set(model.contact.crossing(x))
     # twice: jitter the skin within 3 cm of a corner of a crossing face by about 8 mm
     for _ in range(2):
@@ -611,7 +613,7 @@ def test_relaxation_smooths_only_round_the_crossings(body, model):
     nothing else, and leaves them smoother (a smaller umbrella Laplacian)."""
     from muscletrace.skin.contact import RELAX_RINGS
 
-    x = model.solve(body.frame(_pose(body, **ELBOW_140))).vertices
+    x = model.solve(body.frame(_pose(body, **KNEE_150))).vertices
     c = model.contact
     pairs = c.crossing(x)
     assert len(pairs)
@@ -802,6 +804,37 @@ def test_bind_pose_is_clean(body, model):
     assert st["self_intersections"] == 0 and st["max_penetration"] <= 0.001
 
 
+def test_own_tissue_is_cut_at_the_elbows_and_knees(body, model):
+    """Each vertex's own bones and muscle segments lie on one side of each crease joint (by the
+    bone nearest each in the bind pose), and the skin over the joints has the other limb's
+    tissue as foreign: the skin round each elbow and knee sees both limbs, one as its own."""
+    from muscletrace.skin.film import CREASE_JOINTS, _primitive_node
+    from muscletrace.skin.queries import KIND_BONE, KIND_TUBE
+
+    b, tm = model.binding, model.tissue
+    bind = body.frame(model.rest.bind_values)
+    pose = tm.pose(model._muscle_vertices(bind), bind.node_rotations, bind.node_translations)
+    known = (b.kind == KIND_BONE) | (b.kind == KIND_TUBE)
+    node = _primitive_node(tm, pose, b.kind[known], b.prim[known])
+    vertex, own = b.vertex[known], b.own[known]
+    for name in CREASE_JOINTS:
+        sub = model._subtree(name)
+        side = sub[node].astype(np.int64)
+        for sort in (own, ~own):
+            lo = np.full(b.n_vertices, 2)
+            hi = np.full(b.n_vertices, -1)
+            np.minimum.at(lo, vertex[sort], side[sort])
+            np.maximum.at(hi, vertex[sort], side[sort])
+            if sort is own:
+                # one side only
+                assert np.all((hi < 0) | (lo == hi)), name
+                own_side = np.where(hi >= 0, hi, -1)
+            else:
+                # foreign tissue across the joint from the vertex's own
+                across = (hi >= 0) & (own_side >= 0) & ((lo != own_side) | (hi != own_side))
+        assert across.sum() > 100, name
+
+
 def test_bind_pose_nearest_tissue_is_own_and_the_torso_stays(body, model):
     """In the bind pose every skin vertex's nearest tissue is its own (the frames' measure: fans
     as whole meshes, not their sheet lenses), so the film there keeps the rest skin: the torso
@@ -864,11 +897,12 @@ def test_export_user_errors(tmp_path):
 
 @pytest.mark.slow
 @pytest.mark.xfail(strict=True, reason="measured at the coarse resolution (every third frame): "
-                   "elbow_bend has 6-53 crossing face pairs (the coarse thumb, and the elbow "
-                   "crease from about 110° on), example_wave 0-73 (the raised arm), knee_kick "
-                   "105-410 (the guard's elbows, the chambered knee), nunchaku 13-145 (the "
-                   "guard, the arm across the chest); 6428 in all (10130 before the creases' "
-                   "relaxation)")
+                   "elbow_bend has 5-12 crossing face pairs (the coarse thumb folding on "
+                   "itself; 6-53 with the elbow's crease before the own tissue was cut at the "
+                   "elbows and knees), example_wave 0-43 (the raised arm's shoulder), knee_kick "
+                   "61-302 (the chambered knee, the groin, the guard's elbow), nunchaku 7-126 "
+                   "(the arm across the chest); 4229 in all (6428 before the cut, 10130 before "
+                   "the creases' relaxation)")
 @pytest.mark.parametrize("path", ALL_MOTIONS, ids=ALL_IDS)
 def test_every_bundled_frame_clean(body, path):
     from muscletrace.frame import evaluate
@@ -885,7 +919,7 @@ def test_every_bundled_frame_clean(body, path):
 @pytest.mark.parametrize("path", ALL_MOTIONS, ids=ALL_IDS)
 def test_no_penetration_in_any_frame(body, path):
     """The skin of every frame of every bundled motion stays out of every muscle and bone mesh
-    (coarse, every third frame: 0.2 mm deep at most; before the last check against the exact
+    (coarse, every third frame: under 0.01 mm deep; before the last check against the exact
     meshes 241 vertices were more than 1 mm inside, the deepest 8.8 mm)."""
     from muscletrace.frame import evaluate
     from muscletrace.motion import load_motion
@@ -1032,10 +1066,12 @@ def test_default_resolution_fist_is_covered(body):
 
 @pytest.mark.slow
 @pytest.mark.xfail(strict=True, reason="measured at the default resolution: the upper-arm girth "
-                   "grows 14.5 mm (30.2 -> 31.7 cm) from 0° to 140° with k = 1.0 but only 6.8 mm "
-                   "(38.6 -> 39.2 cm) with k = 1.5 (10.9 mm before the skin was kept its "
-                   "thickness from foreign tissue on its own side; at the coarse resolution "
-                   "15.1 vs 23.6 mm). Measured earlier: the skin keeps 4-10 mm from the muscles "
+                   "grows 14.5 mm (30.2 -> 31.7 cm) from 0° to 140° with k = 1.0 but only 3.8 mm "
+                   "(38.7 -> 39.1 cm) with k = 1.5 (6.8 mm before the own tissue was cut at the "
+                   "elbow and the contact held against all foreign tissue, 10.9 mm before that; "
+                   "at the coarse resolution 15.1 vs 23.8 mm). At k = 1.5 the skin near that "
+                   "section is pressed against the chest (2 vertices at 0°, 5 at 140°; none at "
+                   "k = 1). Measured earlier: the skin keeps 4-10 mm from the muscles "
                    "all round that section; the muscles' convex hull there grows more with k "
                    "(21.8 vs 26.1 mm) but the triceps thins much more (its section's hull "
                    "perimeter 14.0 -> 12.3 cm at k = 1, 20.4 -> 15.9 cm at k = 1.5), and the "

@@ -31,11 +31,14 @@ round the limb. The bones are measured on one distance grid per node they ride o
 phalanges, on their finger nodes, carry the skin of the fingers round with the grip. Every
 vertex is bound to *own* tissue (what it lies over in the bind pose, measured as the frames
 measure it: a fan as its whole mesh) and *foreign* tissue (what only comes near in other
-poses: the forearm for the skin over the biceps, the thigh for the hand). The distance term
-pulls a vertex to its own tissue's offset surface; a contact rule keeps it on its own side of
-the bisector between own and foreign tissue, so two skins pressed together share the gap
-instead of passing through each other; and after the solve a hard one-sided projection keeps
-every vertex out of the tissue (METHOD.md §3b).
+poses: the forearm for the skin over the biceps, the thigh for the hand). At the hinges that
+fold two limbs onto each other (:data:`CREASE_JOINTS`: elbows and knees) own tissue is cut at
+the joint: a vertex's own tissue is only what lies on its side (the side of its nearest tissue
+at rest), and the other limb's is foreign to it, however near at rest. The distance term pulls a vertex to its
+own tissue's offset surface; a contact rule keeps it on its own side of the bisector between own
+and foreign tissue, so two skins pressed together share the gap instead of passing through each
+other; and after the solve a hard one-sided projection keeps every vertex out of the tissue
+(METHOD.md §3b).
 
 The distance term sees the tissue from the skin's vertices only, so a muscle can come out
 through the skin between them (a shortened, thickened deltoid under a raised arm). From the
@@ -66,13 +69,13 @@ tube primitives measure a muscle up to a few millimetres too far out, and where 
 overlap by 1-2 cm (calf against hamstrings, biceps against brachioradialis) or a fan folds
 (pectoralis with the arm across the chest) the film's floors kept from one tissue could leave
 the skin inside another (coarse, every third bundled frame: 241 vertices more than 1 mm inside
-and up to 8.8 mm deep before this check, none and 0.2 mm after).
+and up to 8.8 mm deep before this check, none and under 0.01 mm after).
 
-What this does not do (measured, see the tests marked xfail): deep creases (140° elbow, 150°
-knee, the chambered kick) still leave crossing face pairs (the contact pass removes about half
-to two thirds of them): there the skins of two limbs interpenetrate as volumes by up to about a
-centimetre, each held by its own tissue, and moving single vertices out of the other sheet, as
-tried, only folds the coarse triangles into more crossings.
+What this does not do (measured, see the tests marked xfail): deep creases (150° knee, the
+chambered kick, the guard's elbows at the default resolution) still leave crossing face pairs:
+at the 150° knee the calf's and the hamstrings' muscle meshes themselves overlap by 1-2 cm, and
+moving single vertices out of the other sheet, as tried, only folds the triangles into more
+crossings.
 """
 
 from __future__ import annotations
@@ -120,13 +123,6 @@ MIN_THICKNESS = 0.0005
 #: whether the skin over two tissues in contact is kept on its own side of their bisector
 CONTACT = True
 
-#: thickness (m) assumed for the skin over foreign tissue, where two skins meet
-FOREIGN_THICKNESS = 0.004
-
-#: a foreign tissue takes part in contact where its distance gradient and the own tissue's
-#: make an angle above arccos(FACING) (they face each other across the vertex)
-FACING = -0.2
-
 #: where two skins are pressed together, a vertex may come this near (m) to its own tissue
 CONTACT_FLOOR = 0.0001
 
@@ -137,8 +133,10 @@ COVER_BEYOND = 0.003
 #: ... by this many skin vertices nearest to each such tissue point
 COVER_NEAREST = 4
 
-#: rounds of the self-contact pass (crossing sheets pushed apart, then the tissue constraints)
-CONTACT_ROUNDS = 4
+#: rounds of the self-contact pass (crossing sheets pushed apart, then the tissue constraints;
+#: coarse, six hard frames: 859 crossing face pairs left after 4 rounds, 761 after 6, 747 after 8;
+#: 21, 0 and 0 of them at the 140° elbow)
+CONTACT_ROUNDS = 6
 
 #: the vertices whose bound distance to the tissue is below this (m, by kind of mesh) are
 #: checked against the exact meshes last (:mod:`.clearance`). The bones' grids are exact to
@@ -151,6 +149,10 @@ CLEAR_REACH = {"bone": 0.004, "muscle": 0.025}
 #: a twist (the forearm's pronation): the node that holds, the node that turns about the limb's
 #: axis, the node at the segment's far end; the skin's weight is spread along the segment
 TWIST_SEGMENTS = ("elbow", "radioulnar", "wrist")
+
+#: hinge joints whose flexion folds two limbs' skins onto each other (inner elbow, back of the
+#: knee): a skin vertex's own tissue is only the tissue on its side of such a joint
+CREASE_JOINTS = ("elbow_r", "elbow_l", "knee_r", "knee_l")
 
 #: poses (channel -> degrees) at which the binding looks for tissue that can come near the skin
 BINDING_POSES = (
@@ -230,11 +232,16 @@ def _nested_dissection(adjacency: sparse.csr_matrix, points: np.ndarray,
     return np.concatenate(out)
 
 
-def _facing(g_own: np.ndarray, g_foreign: np.ndarray, d_foreign: np.ndarray) -> np.ndarray:
-    """Where a vertex lies between its own and a foreign tissue (their distance gradients
-    point more than about 100° apart), so that the bisector between them is a meaningful contact
-    surface."""
-    return np.isfinite(d_foreign) & (np.einsum("ij,ij->i", g_own, g_foreign) < FACING) & CONTACT
+def _in_contact(d_foreign: np.ndarray) -> np.ndarray:
+    """Where a vertex has foreign tissue, whose bisector with its own it is kept on its side of
+    (:data:`CONTACT`). Held only where the two tissues' distance gradients faced each other
+    across the vertex (more than about 100° apart), as it was, the contact left out the rims
+    of a crease, where the two limbs meet at an angle and their skins crossed. (This, the
+    bisector between the tissues themselves (:meth:`SkinModel._phi`), the own tissue cut at
+    the elbows and knees and six contact rounds instead of four together: coarse, six hard
+    frames, 1036 -> 761 crossing face pairs; every third bundled frame 6428 -> 4229; eight
+    frames at 40k vertices 4962 -> 4972.)"""
+    return np.isfinite(d_foreign) & CONTACT
 
 
 def _contact_step(deficit: np.ndarray, gphi: np.ndarray, limit: float = 0.01) -> np.ndarray:
@@ -382,9 +389,10 @@ class SkinModel:
         # per frame the fans are measured as whole meshes (their sheet points bound them), and
         # a vertex against every segment of each tube muscle it is bound to
         self.binding = self.tissue.whole_muscles(self.tissue.exact_fans(self.binding))
-        # rest distance of every vertex: its thickness at the reference thickness
         pose = self.tissue.pose(self._muscle_vertices(bind), self.bind_rotations,
                                 self.bind_translations)
+        self.binding = self._split_creases(self.binding, pose)
+        # rest distance of every vertex: its thickness at the reference thickness
         d0, _ = self.binding.nearest(self.tissue, pose, v0)
         from .rest import REFERENCE_THICKNESS
 
@@ -520,6 +528,55 @@ class SkinModel:
         own = np.isin(vertex.astype(np.int64) * 4096 + tm.entity(kind, prim), own_keys)
         return Binding.from_pairs(len(v0), vertex, kind, prim, own)
 
+    def _subtree(self, name: str) -> np.ndarray:
+        """Boolean (N,) over the skeleton's nodes: node ``name`` and all below it."""
+        nodes = self.body.skeleton.nodes
+        sub = np.zeros(len(nodes), bool)
+        sub[self.body.skeleton.node_index[name]] = True
+        for i, nd in enumerate(nodes):  # parents come before their children
+            if nd.parent >= 0 and sub[nd.parent]:
+                sub[i] = True
+        return sub
+
+    def _split_creases(self, binding: Binding, pose) -> Binding:
+        """``binding`` with each vertex's own tissue cut at the :data:`CREASE_JOINTS`: a bone
+        or muscle segment is beyond such a joint when the bone nearest it in the bind pose
+        (``pose``) is in the joint's subtree (a fan never is), a vertex when its nearest own
+        primitive in the bind pose is; the own primitives across a joint from their vertex
+        become foreign to it, unless that would leave the vertex no own tissue.
+
+        Bound by the binding's margins (the bones within 3 cm of the nearest tissue, a muscle
+        wherever one of its segments is within 8 mm), the skin over the joint took both limbs'
+        tissue as its own, so it followed whichever was nearer, and in the flexed crease the
+        forearm's skin lay on the biceps as the upper arm's did (coarse, 140° elbow: nearly
+        every vertex of the crossing faces had own tissue on both sides of the elbow). Sided by
+        its skinning weights instead of its nearest tissue, a vertex along the joint line over
+        the other limb's tissue was pushed off it by the contact (up to 1 cm in the bind pose).
+        A muscle that crosses the joint is cut with it (the biceps' tendon in the crease is the
+        forearm's tissue): cut whole muscles instead, each on the side of most of its segments,
+        the 140° elbow kept 50 crossing face pairs (coarse), against none."""
+        tm = self.tissue
+        kind, prim = binding.kind, binding.prim
+        known = (kind == KIND_BONE) | (kind == KIND_TUBE)
+        node = np.full(len(kind), -1, dtype=np.int64)
+        node[known] = _primitive_node(tm, pose, kind[known], prim[known])
+        # each vertex's nearest own primitive at rest, and the node it moves with
+        _, nearest = binding.split(tm, pose, self.rest.vertices, keep=0.0)
+        own = nearest.own
+        nv, nk, npr = nearest.vertex[own], nearest.kind[own], nearest.prim[own]
+        vertex_node = np.full(binding.n_vertices, -1, dtype=np.int64)
+        sel = (nk == KIND_BONE) | (nk == KIND_TUBE)
+        vertex_node[nv[sel]] = _primitive_node(tm, pose, nk[sel], npr[sel])
+        across = np.zeros(len(kind), bool)
+        for name in CREASE_JOINTS:
+            sub = np.append(self._subtree(name), False)  # index -1: a fan, never beyond
+            across |= known & (sub[node] != sub[vertex_node[binding.vertex]])
+        demote = binding.own & across
+        left = np.zeros(binding.n_vertices, np.int64)
+        np.add.at(left, binding.vertex, binding.own & ~demote)
+        demote &= left[binding.vertex] > 0
+        return Binding(binding.n_vertices, binding.vertex, kind, prim, binding.own & ~demote)
+
     def _bind_distances(self, pose, x: np.ndarray, pv: np.ndarray, pk: np.ndarray,
                         pp: np.ndarray) -> np.ndarray:
         """Distances of the candidate pairs (pv, pk, pp) at points x as the frames measure them:
@@ -566,58 +623,47 @@ class SkinModel:
         e_dist = float(np.sum(self.mass * (d - h) ** 2))
         return eps1 * e_curv + eps2 * e_dist, e_curv, e_dist
 
-    def _phi(self, d_own: np.ndarray, d_foreign: np.ndarray, h: np.ndarray) -> np.ndarray:
+    @staticmethod
+    def _phi(d_own: np.ndarray, d_foreign: np.ndarray) -> np.ndarray:
         """Signed distance (about twice it) from the contact surface between the vertex's own
-        tissue and a foreign one, positive on the vertex's own side. Where the two tissues are
-        far apart it is the bisector between their offset surfaces (own tissue + h, foreign
-        tissue + :data:`FOREIGN_THICKNESS`), so a thick layer (a belly) is not pushed in by a
-        limb beside it; as the tissues close in it becomes the bisector between the tissues, so
-        two skins pressed together share the gap between them."""
-        h_f = FOREIGN_THICKNESS
-        h_o = np.maximum(h, 0.0)
-        s = np.clip((d_foreign + d_own) / np.maximum(h_f + h_o, 1e-6), 0.0, 1.0)
-        return d_foreign - d_own - (h_f - h_o) * s
+        tissue and a foreign one, the bisector between the two tissues, positive on the
+        vertex's own side.
 
-    def _pressed(self, q, h: np.ndarray, phi: np.ndarray | None = None) -> np.ndarray:
-        """Where the skin is pressed against another part of the body: a foreign tissue faces
-        the vertex's own across it and the vertex is within twice :attr:`gap` of their contact
-        surface (``phi``, from :meth:`_phi`, computed when not given)."""
+        It is the same surface for the skins on both sides: two vertices on either side of a
+        crease, each with the other's tissue as foreign, are held apart by it. Taken between
+        the offset surfaces (own tissue + h against foreign tissue + 4 mm, as it was), the two
+        sides' surfaces differed where their thicknesses did, and both skins could stand in the
+        band between them."""
+        return d_foreign - d_own
+
+    def _pressed(self, q, phi: np.ndarray | None = None) -> np.ndarray:
+        """Where the skin is pressed against another part of the body: the vertex is within
+        twice :attr:`gap` of the contact surface between its own and a foreign tissue (``phi``,
+        from :meth:`_phi`, computed when not given)."""
         do, go, df, gf = q
-        phi = self._phi(do, df, h) if phi is None else phi
-        return _facing(go, gf, df) & (phi < 2.0 * self.gap)
+        phi = self._phi(do, df) if phi is None else phi
+        return _in_contact(df) & (phi < 2.0 * self.gap)
 
     def _targets(self, x: np.ndarray, q, h: np.ndarray,
                  cover: np.ndarray | None = None) -> np.ndarray:
         """Target points p for the solve: each vertex's closest point on its own tissue's offset
         surface (distance h), moved onto its own side of the bisector between its own and any
-        foreign tissue (linearised at x), moved out over any of the tissue points ``cover``
-        that the skin at x leaves outside it (:meth:`_coverage`), and kept ``h`` from any
-        foreign tissue on the vertex's own side."""
+        foreign tissue (linearised at x), and moved out over any of the tissue points ``cover``
+        that the skin at x leaves outside it (:meth:`_coverage`)."""
         do, go, df, gf = q
         p = x - (do - h)[:, None] * go
         gphi = gf - go
-        phi = self._phi(do, df, h) + np.einsum("ij,ij->i", gphi, p - x)
-        need = _facing(go, gf, df) & (phi < self.gap)
+        phi = self._phi(do, df) + np.einsum("ij,ij->i", gphi, p - x)
+        need = _in_contact(df) & (phi < self.gap)
         if need.any():
             p[need] += _contact_step(self.gap - phi[need], gphi[need])
         if cover is not None:
             v, out, normal = self._coverage(x, cover, h)
             # not where two skins press together (a crease): there the contact rule decides
-            free = ~self._pressed(q, h)[v]
+            free = ~self._pressed(q)[v]
             v, out, normal = v[free], out[free], normal[free]
             short = out - np.einsum("ij,ij->i", p[v] - x[v], normal)
             p[v] += np.maximum(short, 0.0)[:, None] * normal
-        # foreign tissue that does not face the own across the vertex lies under it as the own
-        # does (the calf beside the hamstrings under the skin at the side of a bent knee): the
-        # target keeps the thickness from it too, so the skin there covers the union of the two
-        # as the energy's distance (to the nearest tissue) measures it, instead of following the
-        # own tissue into the other limb's skin (crossing face pairs: coarse, every third
-        # bundled frame 6951 -> 6428; default, eight frames 5292 -> 4962)
-        over = np.isfinite(df) & ~_facing(go, gf, df)
-        if over.any():
-            short = np.maximum(h, 0.0) - (df + np.einsum("ij,ij->i", gf, p - x))
-            lift = over & (short > 0)
-            p[lift] += short[lift, None] * gf[lift]
         return p
 
     def _coverage(self, x: np.ndarray, tissue: np.ndarray, h: np.ndarray):
@@ -659,8 +705,8 @@ class SkinModel:
         for _ in range(rounds):
             do, go, df, gf = q
             gphi = gf - go
-            phi = self._phi(do, df, h)
-            pressed = self._pressed(q, h, phi)
+            phi = self._phi(do, df)
+            pressed = self._pressed(q, phi)
             contact = pressed & (phi < self.gap)
             floor = np.where(pressed if touching is None else pressed | touching,
                              CONTACT_FLOOR, free_floor)
