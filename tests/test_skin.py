@@ -898,8 +898,9 @@ def test_export_user_errors(tmp_path):
 @pytest.mark.slow
 @pytest.mark.xfail(strict=True, reason="measured at the coarse resolution (every third frame): "
                    "elbow_bend has 5-12 crossing face pairs (the coarse thumb folding on "
-                   "itself; 6-53 with the elbow's crease before the own tissue was cut at the "
-                   "elbows and knees), example_wave 0-43 (the raised arm's shoulder), knee_kick "
+                   "itself, and up to about 30° 2-5 pairs within the forearm's skin halfway "
+                   "down it, which the cut of the own tissue at the elbows and knees brought; "
+                   "6-53 with the elbow's crease before the cut), example_wave 0-43 (the raised arm's shoulder), knee_kick "
                    "61-302 (the chambered knee, the groin, the guard's elbow), nunchaku 7-126 "
                    "(the arm across the chest); 4229 in all (6428 before the cut, 10130 before "
                    "the creases' relaxation)")
