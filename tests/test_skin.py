@@ -815,7 +815,10 @@ def test_own_tissue_is_cut_at_the_elbows_and_knees(body, model):
     bind = body.frame(model.rest.bind_values)
     pose = tm.pose(model._muscle_vertices(bind), bind.node_rotations, bind.node_translations)
     known = (b.kind == KIND_BONE) | (b.kind == KIND_TUBE)
-    node = _primitive_node(tm, pose, b.kind[known], b.prim[known])
+    n_seg = len(tm.segments)
+    seg_node = _primitive_node(tm, pose, np.full(n_seg, KIND_TUBE), np.arange(n_seg))
+    kind, prim = b.kind[known], b.prim[known]
+    node = np.where(kind == KIND_BONE, prim, seg_node[np.where(kind == KIND_TUBE, prim, 0)])
     vertex, own = b.vertex[known], b.own[known]
     for name in CREASE_JOINTS:
         sub = model._subtree(name)

@@ -557,20 +557,27 @@ class SkinModel:
         the 140° elbow kept 50 crossing face pairs (coarse), against none."""
         tm = self.tissue
         kind, prim = binding.kind, binding.prim
-        known = (kind == KIND_BONE) | (kind == KIND_TUBE)
-        node = np.full(len(kind), -1, dtype=np.int64)
-        node[known] = _primitive_node(tm, pose, kind[known], prim[known])
+        # the node of each muscle segment, once per segment (not per pair: a vertex is bound
+        # to every segment of its muscles, 1.6M pairs at the default resolution)
+        n_seg = len(tm.segments)
+        seg_node = _primitive_node(tm, pose, np.full(n_seg, KIND_TUBE), np.arange(n_seg))
+
+        def nodes(k: np.ndarray, p: np.ndarray) -> np.ndarray:
+            """The node of each primitive; -1 for a fan."""
+            return np.where(k == KIND_BONE, p, np.where(k == KIND_TUBE, seg_node[
+                np.where(k == KIND_TUBE, p, 0)], -1))
+
+        node = nodes(kind, prim)
         # each vertex's nearest own primitive at rest, and the node it moves with
         _, nearest = binding.split(tm, pose, self.rest.vertices, keep=0.0)
-        own = nearest.own
-        nv, nk, npr = nearest.vertex[own], nearest.kind[own], nearest.prim[own]
+        near = nodes(nearest.kind, nearest.prim)
+        sel = nearest.own & (near >= 0)
         vertex_node = np.full(binding.n_vertices, -1, dtype=np.int64)
-        sel = (nk == KIND_BONE) | (nk == KIND_TUBE)
-        vertex_node[nv[sel]] = _primitive_node(tm, pose, nk[sel], npr[sel])
+        vertex_node[nearest.vertex[sel]] = near[sel]
         across = np.zeros(len(kind), bool)
         for name in CREASE_JOINTS:
             sub = np.append(self._subtree(name), False)  # index -1: a fan, never beyond
-            across |= known & (sub[node] != sub[vertex_node[binding.vertex]])
+            across |= (node >= 0) & (sub[node] != sub[vertex_node[binding.vertex]])
         demote = binding.own & across
         left = np.zeros(binding.n_vertices, np.int64)
         np.add.at(left, binding.vertex, binding.own & ~demote)
